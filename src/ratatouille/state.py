@@ -1,0 +1,302 @@
+"""The policy state: one ROS-free representation for simulator, ROS nodes and bags.
+
+Conventions (all positions in metres, in the robot's *current* frame: x forward,
+y left, origin at the robot):
+
+* ``path`` (P, 4): P path nodes ``(x, y, cos dtheta, sin dtheta)``, sampled every
+  ``path_spacing`` metres from ``path_nodes_behind`` nodes behind the robot's
+  closest point on the path to ``path_nodes_ahead - 1`` nodes ahead of it (the
+  closest point is node ``path_nodes_behind``). ``dtheta`` is the path heading
+  minus the robot heading.
+* ``robot_history`` (T, 2): the robot's past positions, oldest first, left
+  aligned; the first ``robot_len`` rows are valid and the last valid row is the
+  current position (0, 0).
+* ``command_history`` (T, 2): the last ``command_len`` executed (v, omega)
+  commands, oldest first, left aligned.
+* ``humans`` (N, T, 2) with ``human_len`` (N,): each human's past positions at
+  the state period, oldest first, left aligned; the last valid row is its
+  current position. A human with ``human_len == 0`` is padding.
+
+Left alignment lets a recurrent encoder read each history in time order and
+take its output at index ``len - 1``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Sequence
+
+import numpy as np
+import torch
+
+from .paths import PathPolyline
+
+
+@dataclass(frozen=True)
+class StateConfig:
+    """Shape of the policy state (paper and FACTS.md section 2 defaults)."""
+
+    path_nodes_behind: int = 5
+    path_nodes_ahead: int = 20
+    path_spacing: float = 0.2
+    history_steps: int = 10
+    dt: float = 0.25
+
+    def __post_init__(self) -> None:
+        if self.path_nodes_behind < 0 or self.path_nodes_ahead < 1:
+            raise ValueError("need path_nodes_behind >= 0 and path_nodes_ahead >= 1")
+        if self.path_spacing <= 0 or self.dt <= 0:
+            raise ValueError("path_spacing and dt must be positive")
+        if self.history_steps < 1:
+            raise ValueError("history_steps must be >= 1")
+
+    @property
+    def path_nodes(self) -> int:
+        return self.path_nodes_behind + self.path_nodes_ahead
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass
+class PolicyState:
+    """One state, as numpy arrays (see the module docstring for conventions)."""
+
+    path: np.ndarray
+    robot_history: np.ndarray
+    robot_len: int
+    command_history: np.ndarray
+    command_len: int
+    humans: np.ndarray
+    human_len: np.ndarray
+
+    @property
+    def num_humans(self) -> int:
+        return int(self.humans.shape[0])
+
+    def validate(self, config: StateConfig) -> None:
+        """Raise ``ValueError`` naming the first field whose shape or values are wrong."""
+        t, p = config.history_steps, config.path_nodes
+        checks = [
+            ("path", self.path, (p, 4)),
+            ("robot_history", self.robot_history, (t, 2)),
+            ("command_history", self.command_history, (t, 2)),
+        ]
+        for name, arr, shape in checks:
+            if arr.shape != shape:
+                raise ValueError(f"state.{name} has shape {arr.shape}, expected {shape}")
+        if self.humans.ndim != 3 or self.humans.shape[1:] != (t, 2):
+            raise ValueError(f"state.humans has shape {self.humans.shape}, expected (N, {t}, 2)")
+        if self.human_len.shape != (self.humans.shape[0],):
+            raise ValueError("state.human_len must have one entry per human")
+        for name, arr in (("path", self.path), ("robot_history", self.robot_history),
+                          ("command_history", self.command_history), ("humans", self.humans)):
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"state.{name} contains NaN or inf")
+        if not (1 <= self.robot_len <= t) or not (0 <= self.command_len <= t):
+            raise ValueError("state.robot_len must be in [1, T] and command_len in [0, T]")
+        if np.any(self.human_len < 0) or np.any(self.human_len > t):
+            raise ValueError("state.human_len entries must be in [0, T]")
+
+    def equals(self, other: "PolicyState", atol: float = 0.0) -> bool:
+        """Field-by-field equality (``atol`` for the float arrays)."""
+        if (self.robot_len, self.command_len) != (other.robot_len, other.command_len):
+            return False
+        if self.humans.shape != other.humans.shape or not np.array_equal(self.human_len, other.human_len):
+            return False
+        pairs = [(self.path, other.path), (self.robot_history, other.robot_history),
+                 (self.command_history, other.command_history), (self.humans, other.humans)]
+        return all(np.allclose(a, b, atol=atol, rtol=0.0) for a, b in pairs)
+
+
+def world_to_robot(points: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """Express world-frame (..., 2) points in the frame of robot ``pose`` = (x, y, theta)."""
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    d = np.asarray(points, dtype=np.float64) - pose[:2]
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+
+def _left_aligned(rows: np.ndarray, t: int) -> tuple[np.ndarray, int]:
+    out = np.zeros((t, 2), dtype=np.float32)
+    rows = rows[-t:]
+    out[: len(rows)] = rows
+    return out, len(rows)
+
+
+def path_segment(path: PathPolyline, pose: np.ndarray, config: StateConfig,
+                 s_hint: float | None = None) -> tuple[np.ndarray, float]:
+    """Path nodes around the robot in its frame, and the robot's arc length on the path.
+
+    Returns
+    -------
+    nodes : numpy.ndarray, shape (P, 4)
+        ``(x, y, cos dtheta, sin dtheta)`` per node.
+    s : float
+        Arc length of the closest point (pass it back as ``s_hint`` next step).
+    """
+    s = path.project(pose[:2], s_hint=s_hint)
+    k = np.arange(-config.path_nodes_behind, config.path_nodes_ahead)
+    poses = path.pose_at(s + k * config.path_spacing)
+    xy = world_to_robot(poses[:, :2], pose)
+    dtheta = poses[:, 2] - pose[2]
+    nodes = np.column_stack([xy, np.cos(dtheta), np.sin(dtheta)]).astype(np.float32)
+    return nodes, s
+
+
+def build_state(
+    robot_poses: np.ndarray,
+    human_tracks: Sequence[np.ndarray],
+    path: PathPolyline,
+    commands: np.ndarray,
+    config: StateConfig = StateConfig(),
+    s_hint: float | None = None,
+) -> tuple[PolicyState, float]:
+    """Assemble a :class:`PolicyState` from world-frame inputs.
+
+    Parameters
+    ----------
+    robot_poses : array_like, shape (L, 3)
+        World (x, y, theta) of the robot at the state period, oldest first; the
+        last row is the current pose. Only the last ``history_steps`` are used.
+    human_tracks : sequence of array_like, each (L_i, 2)
+        Each tracked human's world positions at the state period, oldest first,
+        the last row being now. Empty tracks are skipped.
+    path : PathPolyline
+        The taught path in the world frame.
+    commands : array_like, shape (L_c, 2)
+        Executed (v, omega) commands, oldest first (the most recent last).
+    config : StateConfig
+    s_hint : float, optional
+        The previous arc length on the path (see :meth:`PathPolyline.project`).
+
+    Returns
+    -------
+    state : PolicyState
+    s : float
+        The robot's arc length on the path.
+
+    Raises
+    ------
+    ValueError
+        If an input has the wrong shape or contains NaN/inf.
+    """
+    t = config.history_steps
+    poses = np.asarray(robot_poses, dtype=np.float64).reshape(-1, 3)
+    if len(poses) == 0 or not np.all(np.isfinite(poses)):
+        raise ValueError("robot_poses must be a non-empty (L, 3) array of finite values")
+    pose = poses[-1]
+    nodes, s = path_segment(path, pose, config, s_hint)
+    robot_hist, robot_len = _left_aligned(world_to_robot(poses[:, :2], pose), t)
+
+    cmds = np.asarray(commands, dtype=np.float64).reshape(-1, 2)
+    if not np.all(np.isfinite(cmds)):
+        raise ValueError("commands contain NaN or inf")
+    cmd_hist, cmd_len = _left_aligned(cmds, t)
+
+    rows, lens = [], []
+    for track in human_tracks:
+        track = np.asarray(track, dtype=np.float64).reshape(-1, 2)
+        if len(track) == 0:
+            continue
+        if not np.all(np.isfinite(track)):
+            raise ValueError("a human track contains NaN or inf")
+        h, n = _left_aligned(world_to_robot(track, pose), t)
+        rows.append(h)
+        lens.append(n)
+    humans = np.stack(rows) if rows else np.zeros((0, t, 2), dtype=np.float32)
+    state = PolicyState(nodes, robot_hist, robot_len, cmd_hist, cmd_len,
+                        humans.astype(np.float32), np.asarray(lens, dtype=np.int64))
+    return state, s
+
+
+def flip_state(state: PolicyState) -> PolicyState:
+    """Mirror a state about the robot's x axis: negate every y, every sin and omega."""
+    path = state.path.copy()
+    path[:, 1] *= -1.0
+    path[:, 3] *= -1.0
+    robot = state.robot_history.copy()
+    robot[:, 1] *= -1.0
+    cmds = state.command_history.copy()
+    cmds[:, 1] *= -1.0
+    humans = state.humans.copy()
+    humans[..., 1] *= -1.0
+    return PolicyState(path, robot, state.robot_len, cmds, state.command_len, humans,
+                       state.human_len.copy())
+
+
+def flip_action(action: np.ndarray) -> np.ndarray:
+    """Mirror an action or chunk (..., 2) of (v, omega): negate omega."""
+    out = np.array(action, copy=True)
+    out[..., 1] *= -1.0
+    return out
+
+
+@dataclass
+class StateBatch:
+    """A batch of states as padded tensors (B = batch, N = max humans, at least 1).
+
+    ``human_len == 0`` marks padded humans; :attr:`human_mask` is its boolean view.
+    Fields mirror :class:`PolicyState`.
+    """
+
+    path: torch.Tensor            # (B, P, 4) float32
+    robot_history: torch.Tensor   # (B, T, 2)
+    robot_len: torch.Tensor       # (B,) int64
+    command_history: torch.Tensor  # (B, T, 2)
+    command_len: torch.Tensor     # (B,) int64
+    humans: torch.Tensor          # (B, N, T, 2)
+    human_len: torch.Tensor       # (B, N) int64
+
+    @property
+    def human_mask(self) -> torch.Tensor:
+        return self.human_len > 0
+
+    @property
+    def batch_size(self) -> int:
+        return int(self.path.shape[0])
+
+    def to(self, device: torch.device | str) -> "StateBatch":
+        return StateBatch(*(getattr(self, f).to(device) for f in _BATCH_FIELDS))
+
+    def flipped(self, which: torch.Tensor | None = None) -> "StateBatch":
+        """Mirror the states selected by boolean ``which`` (B,) (all when None)."""
+        b = self.batch_size
+        sign = torch.ones(b, dtype=self.path.dtype, device=self.path.device)
+        sign = -sign if which is None else torch.where(which, -sign, sign)
+        path = self.path.clone()
+        path[..., 1] *= sign[:, None]
+        path[..., 3] *= sign[:, None]
+        robot = self.robot_history.clone()
+        robot[..., 1] *= sign[:, None]
+        cmds = self.command_history.clone()
+        cmds[..., 1] *= sign[:, None]
+        humans = self.humans.clone()
+        humans[..., 1] *= sign[:, None, None]
+        return StateBatch(path, robot, self.robot_len, cmds, self.command_len, humans, self.human_len)
+
+
+_BATCH_FIELDS = ("path", "robot_history", "robot_len", "command_history", "command_len",
+                 "humans", "human_len")
+
+
+def collate_states(states: Sequence[PolicyState]) -> StateBatch:
+    """Stack states into a :class:`StateBatch`, padding humans to the batch maximum."""
+    if len(states) == 0:
+        raise ValueError("cannot collate an empty list of states")
+    b = len(states)
+    t = states[0].robot_history.shape[0]
+    n = max(1, max(s.num_humans for s in states))
+    humans = np.zeros((b, n, t, 2), dtype=np.float32)
+    human_len = np.zeros((b, n), dtype=np.int64)
+    for i, s in enumerate(states):
+        humans[i, : s.num_humans] = s.humans
+        human_len[i, : s.num_humans] = s.human_len
+    return StateBatch(
+        path=torch.from_numpy(np.stack([s.path for s in states]).astype(np.float32)),
+        robot_history=torch.from_numpy(np.stack([s.robot_history for s in states]).astype(np.float32)),
+        robot_len=torch.tensor([s.robot_len for s in states], dtype=torch.int64),
+        command_history=torch.from_numpy(np.stack([s.command_history for s in states]).astype(np.float32)),
+        command_len=torch.tensor([s.command_len for s in states], dtype=torch.int64),
+        humans=torch.from_numpy(humans),
+        human_len=torch.from_numpy(human_len),
+    )
