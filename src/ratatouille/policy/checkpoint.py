@@ -1,0 +1,115 @@
+"""Policy checkpoints: safe loading (``weights_only=True``) with config validation.
+
+A policy file is a ``torch.save`` of a plain dict (tensors, strings, numbers):
+
+* ``format`` = ``"ratatouille-policy"``, ``version`` = 1
+* ``config``: the :class:`PolicyConfig` as JSON
+* ``state_dict``: the network's weights
+* ``meta``: JSON with free-form provenance (preset, step, scores, ...)
+
+Training checkpoints (see :mod:`ratatouille.train`) add optimiser and RNG state
+but load through the same :func:`load_policy`.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import torch
+
+from .config import PolicyConfig
+from .model import RatatouillePolicy
+
+FORMAT = "ratatouille-policy"
+VERSION = 1
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be used, with the reason in the message."""
+
+
+def policy_payload(policy: RatatouillePolicy, meta: dict | None = None) -> dict:
+    """The dict :func:`save_policy` writes (training checkpoints extend it)."""
+    return {"format": FORMAT, "version": VERSION, "config": json.dumps(policy.config.to_dict()),
+            "state_dict": {k: v.detach().cpu().clone() for k, v in policy.state_dict().items()},
+            "meta": json.dumps(meta or {})}
+
+
+def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None = None) -> Path:
+    """Write a policy file atomically; returns its path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(policy_payload(policy, meta), tmp)
+    tmp.replace(path)
+    return path
+
+
+def read_checkpoint(path: str | Path) -> dict:
+    """Load a checkpoint dict without executing pickled code."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:
+        raise CheckpointError(f"{path}: not a loadable checkpoint ({exc.__class__.__name__}: {exc})") from exc
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: not a {FORMAT} file")
+    if payload.get("version") != VERSION:
+        raise CheckpointError(f"{path}: version {payload.get('version')}, this code reads {VERSION}")
+    return payload
+
+
+def config_differences(a: PolicyConfig, b: PolicyConfig) -> list[str]:
+    """Human-readable ``name: a != b`` for each differing field."""
+    da, db = a.to_dict(), b.to_dict()
+    return [f"{k}: {da[k]!r} != {db[k]!r}" for k in da if da[k] != db[k]]
+
+
+def build_from_payload(payload: dict, source: str = "checkpoint",
+                       expected: PolicyConfig | None = None) -> RatatouillePolicy:
+    """A policy from a checkpoint dict, checking config and every tensor's shape."""
+    try:
+        config = PolicyConfig.from_dict(json.loads(payload["config"]))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"{source}: invalid policy config ({exc})") from exc
+    if expected is not None:
+        diff = config_differences(config, expected)
+        if diff:
+            raise CheckpointError(f"{source}: config does not match the expected one: " + "; ".join(diff))
+    policy = RatatouillePolicy(config)
+    load_state_checked(policy, payload.get("state_dict", {}), source)
+    return policy
+
+
+def load_state_checked(policy: torch.nn.Module, state_dict: dict, source: str) -> None:
+    """``load_state_dict`` that names every missing, unexpected or misshapen tensor."""
+    own = policy.state_dict()
+    problems = [f"missing {k} {tuple(v.shape)}" for k, v in own.items() if k not in state_dict]
+    problems += [f"unexpected {k}" for k in state_dict if k not in own]
+    problems += [f"{k} has shape {tuple(state_dict[k].shape)}, expected {tuple(v.shape)}"
+                 for k, v in own.items() if k in state_dict and state_dict[k].shape != v.shape]
+    if problems:
+        raise CheckpointError(f"{source}: weights do not fit the network: " + "; ".join(problems))
+    policy.load_state_dict(state_dict)
+
+
+def load_policy(path: str | Path, expected: PolicyConfig | None = None) -> RatatouillePolicy:
+    """Load a policy file (or a training checkpoint) in eval mode.
+
+    Raises
+    ------
+    CheckpointError
+        Naming the file and what does not match (config field, tensor name and shape).
+    """
+    payload = read_checkpoint(path)
+    policy = build_from_payload(payload, str(path), expected)
+    policy.eval()
+    return policy
+
+
+def checkpoint_meta(path: str | Path) -> dict:
+    """The provenance dict stored with a checkpoint."""
+    return json.loads(read_checkpoint(path).get("meta", "{}"))
