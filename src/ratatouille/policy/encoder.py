@@ -70,8 +70,12 @@ class StateEncoder(nn.Module):
         robot_seq, _ = self.robot_gru(s.robot_history)
         robot = last_valid(robot_seq, s.robot_len)                       # (B, h)
 
-        human_seq, _ = self.human_gru(s.humans.reshape(b * n, t, 2))
-        humans = self.human_mlp(last_valid(human_seq, s.human_len.reshape(-1))).view(b, n, -1)
+        # Only real humans go through the GRU: batches are padded to their largest crowd.
+        valid = s.human_mask.reshape(-1)
+        human_seq, _ = self.human_gru(s.humans.reshape(b * n, t, 2)[valid])
+        embedded = self.human_mlp(last_valid(human_seq, s.human_len.reshape(-1)[valid]))
+        humans = embedded.new_zeros(b * n, embedded.shape[-1]).index_copy(
+            0, torch.nonzero(valid).flatten(), embedded).view(b, n, -1)
         tokens = torch.cat([self.null_human.expand(b, 1, -1), humans], dim=1)
         pad = torch.cat([torch.zeros(b, 1, dtype=torch.bool, device=humans.device), ~s.human_mask], dim=1)
         attended, _ = self.self_attn(tokens, tokens, tokens, key_padding_mask=pad, need_weights=False)

@@ -1,0 +1,121 @@
+"""The ``ratatouille`` command: one subcommand per job.
+
+``ratatouille train``    behaviour cloning from a dataset (also under torchrun)
+``ratatouille presets``  list the paper's models and the schedules
+``ratatouille info``     print a checkpoint's config and provenance
+Later subcommands (``eval``, ``collect``, ``demo``, ...) register themselves below.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+
+log = logging.getLogger("ratatouille")
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from .presets import make_config
+    from .train import train
+
+    overrides = {}
+    for name in ("steps", "batch_size", "seed", "lr", "best_metric", "val_scenarios", "val_episodes"):
+        value = getattr(args, name)
+        if value is not None:
+            overrides[name] = value
+    if args.horizon is not None:
+        overrides["policy"] = {"horizon": args.horizon}
+    cfg = make_config(args.preset, args.schedule, **overrides)
+    evaluator = None
+    if cfg.best_metric == "closed_loop":
+        from .sim.evaluate import make_closed_loop_evaluator  # needs the simulator
+        evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes)
+    summary = train(cfg, args.data, args.out, resume=not args.no_resume, evaluator=evaluator,
+                    progress=not args.no_progress, stop_at_step=args.stop_at_step)
+    print(json.dumps(summary))
+    return 0
+
+
+def _cmd_presets(args: argparse.Namespace) -> int:
+    from .presets import make_config, preset_names, schedule_names
+
+    for schedule in schedule_names():
+        cfg = make_config("ratatouille", schedule)
+        print(f"schedule {schedule}: steps={cfg.steps} P={cfg.perturb_period} D={cfg.perturb_decay_start} "
+              f"eval_every={cfg.eval_every}")
+    for name in preset_names():
+        c = make_config(name, "cpu")
+        print(f"{name:20s} head={c.policy.head:10s} H={c.policy.horizon} path={c.policy.path_embed_dim:3d} "
+              f"flip={c.flip!s:5s} perturb={c.perturb!s:5s} reset={c.reset_to_best!s:5s} "
+              f"opt={c.optimizer} wd={c.weight_decay:g}")
+    return 0
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    from .policy.checkpoint import read_checkpoint
+
+    payload = read_checkpoint(args.checkpoint)
+    print(json.dumps({"config": json.loads(payload["config"]), "meta": json.loads(payload.get("meta", "{}"))},
+                     indent=2))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="ratatouille", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("train", help="behaviour cloning (DDP under torchrun)")
+    p.add_argument("--data", required=True, help="dataset .npz (see ratatouille.dataset)")
+    p.add_argument("--out", required=True, help="run directory")
+    p.add_argument("--preset", default="ratatouille", help="model preset (ratatouille presets)")
+    p.add_argument("--schedule", default="cpu", help="paper | cpu | smoke")
+    p.add_argument("--steps", type=int)
+    p.add_argument("--batch-size", type=int)
+    p.add_argument("--seed", type=int)
+    p.add_argument("--lr", type=float)
+    p.add_argument("--horizon", type=int, help="override the preset's action horizon H")
+    p.add_argument("--best-metric", choices=["val_loss", "closed_loop"])
+    p.add_argument("--val-scenarios", help="scenario YAML for --best-metric closed_loop")
+    p.add_argument("--val-episodes", type=int, help="episodes per validation scenario")
+    p.add_argument("--stop-at-step", type=int, help="pause at this step (resume later)")
+    p.add_argument("--no-resume", action="store_true", help="ignore an existing last.pt")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_train)
+
+    p = sub.add_parser("presets", help="list model presets and schedules")
+    p.set_defaults(func=_cmd_presets)
+
+    p = sub.add_parser("info", help="show a checkpoint's config and provenance")
+    p.add_argument("checkpoint")
+    p.set_defaults(func=_cmd_info)
+
+    _register_optional(sub)
+    return parser
+
+
+def _register_optional(sub) -> None:
+    """Subcommands from parts of the product that may not be installed or written yet."""
+    import importlib.util
+
+    if importlib.util.find_spec("ratatouille.sim.cli") is not None:
+        from .sim.cli import add_subcommands
+        add_subcommands(sub)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
+                        format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError) as exc:
+        log.error("%s", exc)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
