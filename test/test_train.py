@@ -1,0 +1,152 @@
+"""Trainer: perturbation, reset to best, exact resume, DDP agreement, presets."""
+
+import json
+import os
+import socket
+import subprocess
+import sys
+
+import pytest
+import torch
+
+from ratatouille.perturbation import periodic_perturbation, perturbation_alpha, fresh_network
+from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
+from ratatouille.policy.checkpoint import read_checkpoint
+from ratatouille.presets import make_config, preset_names
+from ratatouille.train import GlobalBatchSampler, train
+from synthetic import write_random_dataset
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    return write_random_dataset(tmp_path_factory.mktemp("data") / "demo.npz", n_episodes=6, steps=24, seed=0)
+
+
+def test_alpha_schedule_paper_numbers():
+    a = lambda s: perturbation_alpha(s, 0.3, 0.9, 750_000, 50_000)  # noqa: E731
+    assert a(50_000) == 0.3 and a(700_000) == 0.3 and a(750_000) == 0.3
+    assert a(800_000) == pytest.approx(0.27) and a(850_000) == pytest.approx(0.243)
+    assert a(2_000_000) == pytest.approx(0.3 * 0.9 ** 25)
+
+
+@pytest.mark.parametrize("reset", [True, False])
+def test_perturbation_is_exact_mix_of_start_and_fresh(reset):
+    cfg = PolicyConfig()
+    model = RatatouillePolicy(cfg, torch.Generator().manual_seed(1))
+    best = RatatouillePolicy(cfg, torch.Generator().manual_seed(2)).state_dict()
+    start = {k: v.clone() for k, v in (best if reset else model.state_dict()).items()}
+    step, seed = 800_000, 5
+    a = periodic_perturbation(model, best, step, alpha=0.3, decay=0.9, decay_start=750_000,
+                              period=50_000, reset_to_best=reset, seed=seed)
+    assert a == pytest.approx(0.27)
+    fresh = fresh_network(cfg, seed * 1_000_003 + step).state_dict()
+    for name, p in model.named_parameters():
+        assert torch.equal(p.detach(), (1.0 - a) * start[name] + a * fresh[name]), name
+    # Not vacuous: the fresh network differs from the start.
+    assert not torch.equal(fresh["head.net.0.weight"], start["head.net.0.weight"])
+
+
+def test_reset_to_best_restores_best_weights():
+    cfg = PolicyConfig(horizon=1)
+    model = RatatouillePolicy(cfg, torch.Generator().manual_seed(1))
+    best = RatatouillePolicy(cfg, torch.Generator().manual_seed(2)).state_dict()
+    periodic_perturbation(model, best, 10, alpha=0.0, decay=0.9, decay_start=100, period=10,
+                          reset_to_best=True, seed=0)
+    for k, v in model.state_dict().items():
+        assert torch.equal(v, best[k]), k
+
+
+def test_training_run_writes_everything_and_reduces_loss(dataset, tmp_path):
+    cfg = make_config("ratatouille", "smoke", batch_size=32, steps=60, lr=1e-3)
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    assert summary["finished"] and summary["steps"] == 60
+    for f in ("last.pt", "best.pt", "policy.pt", "train.csv", "eval.csv", "curves.png", "config.json"):
+        assert (tmp_path / f).exists(), f
+    rows = (tmp_path / "eval.csv").read_text().splitlines()[1:]
+    assert len(rows) == 60 and "perturb(0.3, reset)" in rows[0]
+    # The exported policy holds the best weights (highest score = lowest validation loss).
+    ckpt = read_checkpoint(tmp_path / "last.pt")
+    policy = load_policy(tmp_path / "policy.pt")
+    for k, v in policy.state_dict().items():
+        assert torch.equal(v, ckpt["best_state_dict"][k])
+    scores = [float(r.split(",")[2]) for r in rows]
+    assert summary["best_score"] == max(scores) and max(scores) > scores[0]
+
+
+def test_resume_continues_bit_identically(dataset, tmp_path):
+    cfg = make_config("ratatouille", "smoke", batch_size=16, steps=24, checkpoint_every=5)
+    train(cfg, dataset, tmp_path / "straight", progress=False)
+    train(cfg, dataset, tmp_path / "resumed", progress=False, stop_at_step=13)
+    assert not (tmp_path / "resumed" / "policy.pt").exists()
+    assert read_checkpoint(tmp_path / "resumed" / "last.pt")["step"] == 13
+    train(cfg, dataset, tmp_path / "resumed", progress=False)
+    a, b = (read_checkpoint(tmp_path / d / "last.pt") for d in ("straight", "resumed"))
+    for k in a["state_dict"]:
+        assert torch.equal(a["state_dict"][k], b["state_dict"][k]), k
+    for k in a["best_state_dict"]:
+        assert torch.equal(a["best_state_dict"][k], b["best_state_dict"][k]), k
+    assert (tmp_path / "straight" / "eval.csv").read_text() == (tmp_path / "resumed" / "eval.csv").read_text()
+
+
+def test_resume_refuses_a_different_config(dataset, tmp_path):
+    train(make_config("ratatouille", "smoke", batch_size=16, steps=4), dataset, tmp_path, progress=False)
+    with pytest.raises(ValueError, match="different training config"):
+        train(make_config("base", "smoke", batch_size=16, steps=4), dataset, tmp_path, progress=False)
+
+
+@pytest.mark.parametrize("preset", preset_names())
+def test_every_preset_trains_20_steps(preset, dataset, tmp_path):
+    cfg = make_config(preset, "smoke", batch_size=16, steps=20)
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    assert summary["steps"] == 20
+    policy = load_policy(tmp_path / "policy.pt")
+    assert policy.config == cfg.policy
+
+
+def test_presets_keep_paper_ratios_and_ablate_one_thing():
+    paper, cpu = make_config("ratatouille", "paper"), make_config("ratatouille", "cpu")
+    assert (paper.steps, paper.perturb_period, paper.perturb_decay_start) == (2_000_000, 50_000, 750_000)
+    assert cpu.steps / cpu.perturb_period == 40 and cpu.perturb_decay_start / cpu.steps == 0.375
+    rat = make_config("ratatouille")
+    assert (rat.policy.head, rat.policy.horizon, rat.policy.path_embed_dim) == ("hybrid", 3, 16)
+    assert (rat.optimizer, rat.lr, rat.weight_decay, rat.flip, rat.perturb, rat.reset_to_best) == \
+        ("adamw", 1e-4, 5e-3, True, True, True)
+    base = make_config("base")
+    assert (base.flip, base.perturb, base.optimizer, base.weight_decay, base.policy.head, base.policy.horizon) == \
+        (False, False, "adam", 0.0, "continuous", 1)
+    assert make_config("discrete").policy.head == "discrete"
+    assert make_config("path_embedding_128").policy.path_embed_dim == 128
+    assert [make_config(f"h{h}").policy.horizon for h in range(1, 6)] == [1, 2, 3, 4, 5]
+
+
+def test_global_batches_do_not_depend_on_world_size():
+    s = GlobalBatchSampler(50, 16, seed=3)
+    seen = torch.cat([s.next()[0] for _ in range(3)])[:48]
+    assert len(set(seen[:48].tolist())) == 48   # one epoch without repeats (50 samples, 48 drawn)
+
+
+def _free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def test_ddp_two_processes_agree_with_one(dataset, tmp_path):
+    """gloo, 2 ranks x 16 = 1 process x 32: same global batches, weights within 1e-4 after 12 steps."""
+    args = ["--data", dataset, "--preset", "ratatouille", "--schedule", "smoke", "--steps", "12",
+            "--batch-size", "32", "--no-progress"]
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "GLOO_SOCKET_IFNAME": "lo",
+           "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    single = subprocess.run([sys.executable, "-m", "ratatouille.cli", "train", "--out", str(tmp_path / "one"), *args],
+                            env=env, capture_output=True, text=True, timeout=300)
+    assert single.returncode == 0, single.stderr[-2000:]
+    torchrun = [sys.executable, "-m", "torch.distributed.run", "--nnodes", "1", "--nproc-per-node", "2",
+                "--master-addr", "127.0.0.1", "--master-port", str(_free_port())]
+    ddp = subprocess.run([*torchrun, "-m", "ratatouille.cli", "train", "--out", str(tmp_path / "two"), *args],
+                         env=env, capture_output=True, text=True, timeout=300)
+    assert ddp.returncode == 0, ddp.stderr[-3000:]
+    a = read_checkpoint(tmp_path / "one" / "last.pt")["state_dict"]
+    b = read_checkpoint(tmp_path / "two" / "last.pt")["state_dict"]
+    diff = max(float((a[k] - b[k]).abs().max()) for k in a)
+    assert diff < 1e-4, diff
+    assert json.loads((tmp_path / "two" / "summary.json").read_text())["steps"] == 12
