@@ -9,7 +9,7 @@ from .world import unicycle_step, wrap_angle
 
 
 def rollout(pose: np.ndarray, actions: np.ndarray, dt: float) -> np.ndarray:
-    """Poses after each action of every sequence.
+    """Poses after each action of every sequence (exact arcs, as :func:`unicycle_step`).
 
     Parameters
     ----------
@@ -23,12 +23,21 @@ def rollout(pose: np.ndarray, actions: np.ndarray, dt: float) -> np.ndarray:
     -------
     numpy.ndarray, shape (K, H, 3)
     """
-    k, h, _ = actions.shape
-    out = np.empty((k, h, 3))
-    cur = np.broadcast_to(np.asarray(pose, dtype=np.float64), (k, 3))
-    for i in range(h):
-        cur = unicycle_step(cur, actions[:, i, 0], actions[:, i, 1], dt)
-        out[:, i] = cur
+    v, w = actions[..., 0], actions[..., 1]
+    # Headings are a cumulative sum; positions then follow in closed form per step,
+    # which avoids a Python loop over the horizon.
+    th0 = float(pose[2])
+    th1 = th0 + np.cumsum(w, axis=1) * dt
+    th_prev = np.concatenate([np.full((len(w), 1), th0), th1[:, :-1]], axis=1)
+    small = np.abs(w) < 1e-6
+    ws = np.where(small, 1.0, w)
+    mid = th_prev + 0.5 * w * dt
+    dx = np.where(small, v * dt * np.cos(mid), v / ws * (np.sin(th1) - np.sin(th_prev)))
+    dy = np.where(small, v * dt * np.sin(mid), -v / ws * (np.cos(th1) - np.cos(th_prev)))
+    out = np.empty(actions.shape[:2] + (3,))
+    out[..., 0] = pose[0] + np.cumsum(dx, axis=1)
+    out[..., 1] = pose[1] + np.cumsum(dy, axis=1)
+    out[..., 2] = wrap_angle(th1)
     return out
 
 
@@ -54,17 +63,36 @@ class LocalPath:
     def errors(self, xy: np.ndarray, th: np.ndarray | None = None):
         """Arc length, distance to the path and heading error of points ``xy`` (..., 2).
 
+        The nearest node is found first; the point is then projected onto the
+        segments either side of it (exact for paths whose nodes are closer
+        than their curvature radius, as all 0.2 m node paths here).
+
         Returns
         -------
         s, xy_dev, th_dev : numpy.ndarray, each of shape ``xy.shape[:-1]``
             ``th_dev`` is zeros when ``th`` is None.
         """
-        p = xy[..., None, :]  # (..., 1, 2)
-        t = np.clip(np.sum((p - self.a) * self.seg, axis=-1) / self.seg_len ** 2, 0.0, 1.0)
-        foot = self.a + t[..., None] * self.seg
-        d2 = np.sum((foot - p) ** 2, axis=-1)
-        j = np.argmin(d2, axis=-1)
-        s = self.s_nodes[j] + np.take_along_axis(t, j[..., None], -1)[..., 0] * self.seg_len[j]
-        dev = np.sqrt(np.take_along_axis(d2, j[..., None], -1)[..., 0])
-        th_dev = wrap_angle(th - self.heading[j]) if th is not None else np.zeros_like(dev)
+        shape = xy.shape[:-1]
+        px, py = xy[..., 0].reshape(-1), xy[..., 1].reshape(-1)
+        nx = np.append(self.a[:, 0], self.a[-1, 0] + self.seg[-1, 0])
+        ny = np.append(self.a[:, 1], self.a[-1, 1] + self.seg[-1, 1])
+        d2 = (px[:, None] - nx) ** 2 + (py[:, None] - ny) ** 2
+        j = np.argmin(d2, axis=1)
+        best_d2 = np.full(px.shape, np.inf)
+        best_s = np.zeros(px.shape)
+        best_j = np.zeros(px.shape, dtype=np.int64)
+        m = len(self.seg)
+        for cand in (np.clip(j - 1, 0, m - 1), np.clip(j, 0, m - 1)):
+            ax, ay = self.a[cand, 0], self.a[cand, 1]
+            sx, sy, ln = self.seg[cand, 0], self.seg[cand, 1], self.seg_len[cand]
+            t = np.clip(((px - ax) * sx + (py - ay) * sy) / ln ** 2, 0.0, 1.0)
+            dd = (ax + t * sx - px) ** 2 + (ay + t * sy - py) ** 2
+            better = dd < best_d2
+            best_d2 = np.where(better, dd, best_d2)
+            best_s = np.where(better, self.s_nodes[cand] + t * ln, best_s)
+            best_j = np.where(better, cand, best_j)
+        dev = np.sqrt(best_d2).reshape(shape)
+        s = best_s.reshape(shape)
+        th_dev = (wrap_angle(th - self.heading[best_j].reshape(shape)) if th is not None
+                  else np.zeros_like(dev))
         return s, dev, th_dev

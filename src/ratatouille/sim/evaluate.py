@@ -1,0 +1,222 @@
+"""Episode runner: lock-step episodes inside a worker, worker processes across them.
+
+Within a worker all its episodes advance together one step at a time, so a
+learned policy answers them in one batched network call per step. With
+``workers > 1`` the episodes are dealt round-robin to worker processes (each
+with one torch thread); results come back in the original order, so the
+output never depends on the number of workers. Workers are forked where the
+platform allows it (no ``if __name__ == "__main__"`` guard needed in callers,
+and no second torch import), else spawned.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import multiprocessing as mp
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict
+from pathlib import Path
+from typing import Callable
+
+from .drivers import make_driver
+from .metrics import EpisodeResult, result_from_world, summarize, summarize_by
+from .scenarios import Scenario, episodes, load_scenarios
+from .world import World
+
+# Bump when the simulator, reward or expert change behaviour: cached expert references are keyed by it.
+SIM_VERSION = "sim-1"
+
+
+def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[int] = frozenset(),
+                 progress: Callable[[int], None] | None = None) -> tuple[list[EpisodeResult], dict]:
+    """Run ``items`` (scenario, seed) in lock-step in this process.
+
+    Returns
+    -------
+    results : list of EpisodeResult, in ``items`` order
+    logs : dict
+        index -> the world's :class:`~ratatouille.sim.world.EpisodeLog` plus
+        path points, for the indices in ``keep_logs`` (for pictures).
+    """
+    driver = make_driver(driver_spec)
+    worlds = [World(sc, seed) for sc, seed in items]
+    invalid = [0] * len(worlds)
+    for w in worlds:
+        driver.start(w)
+    active = list(range(len(worlds)))
+    while active:
+        decisions = driver.act_batch([worlds[i] for i in active])
+        still = []
+        for i, d in zip(active, decisions):
+            w = worlds[i]
+            step = w.step(d.action)
+            invalid[i] += step.invalid_action
+            w.log.sources.append(d.source)
+            if i in keep_logs:
+                w.log.chunks.append(None if d.chunk is None else d.chunk.copy())
+            if step.done:
+                driver.finish(w)
+                if progress:
+                    progress(1)
+            else:
+                still.append(i)
+        active = still
+    results = [result_from_world(w, invalid[i]) for i, w in enumerate(worlds)]
+    logs = {i: {"log": worlds[i].log, "path": worlds[i].path.points, "scenario": worlds[i].scenario.name,
+                "seed": worlds[i].seed, "outcome": worlds[i].outcome,
+                "robot_radius": worlds[i].cfg.robot_radius, "human_radius": worlds[i].cfg.human_radius,
+                "dynamic": worlds[i].dynamic, "aggressive": worlds[i].aggressive}
+            for i in keep_logs if i < len(worlds)}
+    return results, logs
+
+
+def _worker(args):
+    driver_spec, items, keep, queue = args
+    import torch
+
+    torch.set_num_threads(1)
+    prog = (lambda n: queue.put(n)) if queue is not None else None
+    return run_episodes(driver_spec, items, keep, prog)
+
+
+def run_parallel(driver_spec, items: list[tuple[Scenario, int]], workers: int = 1,
+                 keep_logs: set[int] = frozenset(), progress_bar: bool = False,
+                 desc: str = "episodes") -> tuple[list[EpisodeResult], dict]:
+    """:func:`run_episodes` over ``workers`` processes (1 = this process)."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(items), desc=desc, disable=not progress_bar, leave=False)
+    try:
+        if workers <= 1 or len(items) <= 1:
+            return run_episodes(driver_spec, items, set(keep_logs), bar.update)
+        workers = min(workers, len(items))
+        ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+        with ctx.Manager() as manager, ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+            queue = manager.Queue()
+            shards = [list(range(k, len(items), workers)) for k in range(workers)]
+            futs = [pool.submit(_worker, (driver_spec, [items[i] for i in sh],
+                                          {j for j, i in enumerate(sh) if i in keep_logs}, queue))
+                    for sh in shards]
+            done = 0
+            while done < len(items):
+                if all(f.done() for f in futs) and queue.empty():
+                    break
+                try:
+                    done += queue.get(timeout=0.2)
+                    bar.update(1)
+                except Exception:  # queue.Empty: poll again (and notice a crashed worker)
+                    pass
+            results: list = [None] * len(items)
+            logs = {}
+            for sh, f in zip(shards, futs):
+                res, lg = f.result()
+                for j, i in enumerate(sh):
+                    results[i] = res[j]
+                    if j in lg:
+                        logs[i] = lg[j]
+            return results, logs
+    finally:
+        bar.close()
+
+
+# ------------------------------------------------------------------ expert reference
+def _episode_key(sc: Scenario, seed: int) -> str:
+    spec = {"v": SIM_VERSION, "path": sc.path_spec, "counts": [sc.static, sc.regular, sc.aggressive],
+            "static_positions": sc.static_positions, "crowd": [sc.crowd_center, sc.crowd_radius],
+            "sim": asdict(sc.sim), "reward": asdict(sc.reward), "seed": seed}
+    return hashlib.sha1(json.dumps(spec, sort_keys=True, default=str).encode()).hexdigest()
+
+
+def cache_dir() -> Path:
+    """Where expert references are cached (``$RATATOUILLE_CACHE`` or ``~/.cache/ratatouille``)."""
+    return Path(os.environ.get("RATATOUILLE_CACHE", Path.home() / ".cache" / "ratatouille"))
+
+
+def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: bool = True,
+                     progress_bar: bool = False) -> dict:
+    """The expert's return on every episode of ``scenarios``: ``EpisodeResult.key`` -> return.
+
+    Returns are cached on disk by a hash of each episode's full specification
+    and :data:`SIM_VERSION`, so only new episodes are simulated.
+    """
+    path = cache_dir() / "expert_reference.json"
+    cache = {}
+    if use_cache and path.exists():
+        try:
+            cache = json.loads(path.read_text())
+        except (OSError, ValueError):
+            cache = {}  # a corrupt cache is rebuilt, never trusted
+    items = episodes(scenarios)
+    missing = [(sc, seed) for sc, seed in items if _episode_key(sc, seed) not in cache]
+    if missing:
+        res, _ = run_parallel("expert", missing, workers, progress_bar=progress_bar, desc="expert reference")
+        for (sc, seed), r in zip(missing, res):
+            cache[_episode_key(sc, seed)] = r.reward
+        if use_cache:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(".tmp")
+            tmp.write_text(json.dumps(cache))
+            tmp.replace(path)
+    return {f"{sc.name}|{seed}": cache[_episode_key(sc, seed)] for sc, seed in items}
+
+
+# ------------------------------------------------------------------ top level
+def evaluate(driver_spec, scenarios: list[Scenario] | str | Path, workers: int = 1,
+             reference: dict | None = None, keep_logs: set[int] = frozenset(),
+             progress_bar: bool = False) -> dict:
+    """Run every episode of ``scenarios`` with a driver and summarise.
+
+    Returns
+    -------
+    dict
+        ``overall``, ``per_group`` and ``per_scenario`` summaries (see
+        :func:`~ratatouille.sim.metrics.summarize`), ``episodes`` (one dict per
+        episode) and ``logs`` (for :mod:`.plots`).
+    """
+    if not isinstance(scenarios, list):
+        scenarios = load_scenarios(scenarios)
+    items = episodes(scenarios)
+    results, logs = run_parallel(driver_spec, items, workers, keep_logs, progress_bar)
+    return {
+        "overall": summarize(results, reference),
+        "per_group": summarize_by(results, "group", reference),
+        "per_scenario": summarize_by(results, "scenario", reference),
+        "episodes": [r.to_dict() for r in results],
+        "results": results,
+        "logs": logs,
+    }
+
+
+def closed_loop_score(policy, scenarios: list[Scenario] | str | Path = "validation",
+                      episodes_per_scenario: int | None = None, workers: int = 1,
+                      reference: dict | None = None) -> dict:
+    """Closed-loop metrics of a policy, e.g. the trainer's "best checkpoint" criterion.
+
+    Parameters
+    ----------
+    policy : policy object or checkpoint path
+        Anything :class:`~ratatouille.sim.drivers.PolicyDriver` accepts (with
+        ``workers > 1`` it must pickle; a checkpoint path always does).
+    scenarios : list of Scenario, or a scenario file / shipped suite name
+        Default: the shipped ``validation`` suite (seeds differ from suite27's).
+    episodes_per_scenario : int, optional
+        Use only the first this-many seeds of each scenario.
+    workers : int
+    reference : dict, optional
+        Expert returns per episode; computed (and cached) when omitted.
+
+    Returns
+    -------
+    dict
+        ``success_rate``, ``collisions_per_meter``, ``navigation_time``,
+        ``reward``, ``normalized_reward`` (plus the other overall metrics).
+    """
+    if not isinstance(scenarios, list):
+        scenarios = load_scenarios(scenarios)
+    if episodes_per_scenario is not None:
+        scenarios = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in scenarios]
+    if reference is None:
+        reference = expert_reference(scenarios, workers)
+    return evaluate(policy, scenarios, workers, reference)["overall"]
