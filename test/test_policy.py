@@ -211,3 +211,20 @@ def test_predict_rejects_malformed_state():
     s.path[0, 0] = np.nan
     with pytest.raises(ValueError, match="path contains NaN"):
         policy.predict_action_chunk(s)
+
+
+@pytest.mark.parametrize("head,h", HEADS)
+def test_batched_network_matches_reference_computation(head, h):
+    """The padded, masked batch forward equals explicit per-human GRU and attention maths."""
+    from ratatouille.policy.reference import reference_forward
+
+    policy = make(head, h, seed=4)
+    with torch.no_grad():  # non-trivial values everywhere, including the null token
+        policy.encoder.null_human.normal_(0, 0.5, generator=torch.Generator().manual_seed(0))
+    rng = np.random.default_rng(11)
+    sts = [random_state(rng, n) for n in (0, 1, 4, 9)]
+    out = policy(collate_states(sts))
+    for i, s in enumerate(sts):
+        logits, chunks = reference_forward(policy, s)
+        torch.testing.assert_close(out.logits[i], logits, atol=2e-5, rtol=1e-4)
+        torch.testing.assert_close(out.chunks[i], chunks, atol=2e-5, rtol=1e-4)

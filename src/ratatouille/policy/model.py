@@ -40,7 +40,7 @@ class RatatouillePolicy(nn.Module):
         """Training loss of the configured head; ``target`` (B, H, 2), ``mask`` (B, H)."""
         return self.head.loss(self(states), target, mask)
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def predict_action_chunk(self, states: StateBatch | PolicyState) -> torch.Tensor | np.ndarray:
         """Decode the action chunk (see :mod:`ratatouille.policy.heads` for the rule).
 
@@ -56,9 +56,6 @@ class RatatouillePolicy(nn.Module):
         if isinstance(states, PolicyState):
             states.validate(self.config.state)
             return self.predict_action_chunk(collate_states([states]))[0].cpu().numpy()
-        was_training = self.training
-        self.eval()
-        try:
-            return self(states).decode()
-        finally:
-            self.train(was_training)
+        # No dropout or batch norm anywhere, so train/eval mode does not change outputs
+        # and is deliberately not toggled here (toggling costs ~0.5 ms per call).
+        return self(states).decode()

@@ -1,0 +1,81 @@
+"""One-state inference latency and batched throughput of the policy, with a baseline.
+
+Measures, on one thread, ``RatatouillePolicy.predict_action_chunk(state)`` (what the
+policy node calls: validate, collate, forward, decode) for 0, 5, 15 and 30 humans,
+and batched forward throughput at batch 256. The baseline in the same run is the
+straightforward per-state implementation (:mod:`ratatouille.policy.reference`):
+``speedup`` = baseline time / optimised time.
+
+Goal (issue 2): p99 <= 2 ms at 30 humans; >= 20,000 states/s batched.
+
+    python bench/policy_latency.py [--quick] [--checkpoint models/x.pt]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+import torch
+
+from common import make_state, percentiles
+from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
+from ratatouille.policy.reference import reference_forward
+from ratatouille.state import collate_states
+
+
+def time_calls(fn, reps: int, warmup: int = 10) -> list[float]:
+    for _ in range(warmup):
+        fn()
+    out = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        out.append(time.perf_counter() - t0)
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="fewer repetitions")
+    parser.add_argument("--checkpoint", help="policy file (default: a fresh Ratatouille network)")
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    policy = load_policy(args.checkpoint) if args.checkpoint else \
+        RatatouillePolicy(PolicyConfig(), torch.Generator().manual_seed(0)).eval()
+    reps = 200 if args.quick else 2000
+    rng = np.random.default_rng(0)
+    print(f"policy: head={policy.config.head} H={policy.config.horizon} threads=1 reps={reps}")
+
+    single = {}
+    for n in (0, 5, 15, 30):
+        state = make_state(rng, n)
+        fast = percentiles(time_calls(lambda: policy.predict_action_chunk(state), reps))
+        base = percentiles(time_calls(lambda: reference_forward(policy, state), max(reps // 10, 20), 3))
+        single[n] = {**fast, "baseline_p50_ms": base["p50_ms"], "speedup_p50": base["p50_ms"] / fast["p50_ms"]}
+        print(f"{n:2d} humans: p50 {fast['p50_ms']:.3f} ms  p99 {fast['p99_ms']:.3f} ms  "
+              f"(baseline p50 {base['p50_ms']:.3f} ms, x{single[n]['speedup_p50']:.1f})")
+
+    states = [make_state(rng, int(rng.integers(0, 16))) for _ in range(256)]
+    batch = collate_states(states)
+    with torch.inference_mode():
+        batched = time_calls(lambda: policy.predict_action_chunk(batch), 20 if args.quick else 100, 3)
+    per_s = 256 / float(np.median(batched))
+    base_batch = time_calls(lambda: [reference_forward(policy, s) for s in states[:32]], 2 if args.quick else 5, 1)
+    base_per_s = 32 / float(np.median(base_batch))
+    print(f"batch 256 (0-15 humans): {per_s:,.0f} states/s  (baseline {base_per_s:,.0f} states/s, "
+          f"x{per_s / base_per_s:.1f})")
+    summary = {"bench": "policy_latency", "quick": args.quick, "threads": 1,
+               "p50_ms_30_humans": single[30]["p50_ms"], "p99_ms_30_humans": single[30]["p99_ms"],
+               "p99_ms": {str(n): v["p99_ms"] for n, v in single.items()},
+               "speedup_p50_30_humans": single[30]["speedup_p50"],
+               "batched_states_per_s": per_s, "baseline_states_per_s": base_per_s,
+               "batched_speedup": per_s / base_per_s,
+               "goal_p99_le_2ms": single[30]["p99_ms"] <= 2.0, "goal_ge_20k_per_s": per_s >= 20_000}
+    print(json.dumps(summary))
+
+
+if __name__ == "__main__":
+    main()
