@@ -20,6 +20,8 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
+
 from .drivers import make_driver
 from .metrics import EpisodeResult, result_from_world, summarize, summarize_by
 from .scenarios import Scenario, episodes, load_scenarios
@@ -30,8 +32,13 @@ SIM_VERSION = "sim-1"
 
 
 def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[int] = frozenset(),
-                 progress: Callable[[int], None] | None = None) -> tuple[list[EpisodeResult], dict]:
+                 progress: Callable[[int], None] | None = None,
+                 record_states=None) -> tuple[list[EpisodeResult], dict]:
     """Run ``items`` (scenario, seed) in lock-step in this process.
+
+    ``record_states`` (a :class:`~ratatouille.state.StateConfig`) keeps every
+    step's policy state and action for every episode (for ``collect``); they
+    come back in ``logs`` under ``"states"`` and ``"actions"``.
 
     Returns
     -------
@@ -47,6 +54,9 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
         driver.start(w)
     active = list(range(len(worlds)))
     while active:
+        if record_states is not None:
+            for i in active:
+                worlds[i].log.states.append(worlds[i].state(record_states))
         decisions = driver.act_batch([worlds[i] for i in active])
         still = []
         for i, d in zip(active, decisions):
@@ -69,35 +79,40 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
                 "robot_radius": worlds[i].cfg.robot_radius, "human_radius": worlds[i].cfg.human_radius,
                 "dynamic": worlds[i].dynamic, "aggressive": worlds[i].aggressive}
             for i in keep_logs if i < len(worlds)}
+    if record_states is not None:
+        for i, w in enumerate(worlds):
+            logs.setdefault(i, {}).update(states=w.log.states, actions=np.array(w.log.actions),
+                                          sources=np.array(w.log.sources), outcome=w.outcome)
     return results, logs
 
 
 def _worker(args):
-    driver_spec, items, keep, queue = args
+    driver_spec, items, keep, queue, record_states = args
     import torch
 
     torch.set_num_threads(1)
     prog = (lambda n: queue.put(n)) if queue is not None else None
-    return run_episodes(driver_spec, items, keep, prog)
+    return run_episodes(driver_spec, items, keep, prog, record_states)
 
 
 def run_parallel(driver_spec, items: list[tuple[Scenario, int]], workers: int = 1,
                  keep_logs: set[int] = frozenset(), progress_bar: bool = False,
-                 desc: str = "episodes") -> tuple[list[EpisodeResult], dict]:
+                 desc: str = "episodes", record_states=None) -> tuple[list[EpisodeResult], dict]:
     """:func:`run_episodes` over ``workers`` processes (1 = this process)."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(items), desc=desc, disable=not progress_bar, leave=False)
     try:
         if workers <= 1 or len(items) <= 1:
-            return run_episodes(driver_spec, items, set(keep_logs), bar.update)
+            return run_episodes(driver_spec, items, set(keep_logs), bar.update, record_states)
         workers = min(workers, len(items))
         ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
         with ctx.Manager() as manager, ProcessPoolExecutor(workers, mp_context=ctx) as pool:
             queue = manager.Queue()
             shards = [list(range(k, len(items), workers)) for k in range(workers)]
             futs = [pool.submit(_worker, (driver_spec, [items[i] for i in sh],
-                                          {j for j, i in enumerate(sh) if i in keep_logs}, queue))
+                                          {j for j, i in enumerate(sh) if i in keep_logs}, queue,
+                                          record_states))
                     for sh in shards]
             done = 0
             while done < len(items):
@@ -220,3 +235,28 @@ def closed_loop_score(policy, scenarios: list[Scenario] | str | Path = "validati
     if reference is None:
         reference = expert_reference(scenarios, workers)
     return evaluate(policy, scenarios, workers, reference)["overall"]
+
+
+def make_closed_loop_evaluator(scenarios: list[Scenario] | str | Path = "validation",
+                               episodes_per_scenario: int | None = None, workers: int = 1):
+    """A ``policy -> dict`` scorer for the trainer's ``best_metric = "closed_loop"``.
+
+    The expert reference is computed (or read from the cache) once, here. The
+    returned dict holds only numbers: the metrics of :func:`closed_loop_score`
+    (NaN where undefined) and ``score`` = the normalised reward (the paper's
+    primary simulation metric), or the raw reward if there is no usable reference.
+    """
+    if not isinstance(scenarios, list):
+        scenarios = load_scenarios(scenarios)
+    if episodes_per_scenario is not None:
+        scenarios = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in scenarios]
+    reference = expert_reference(scenarios, workers)
+
+    def evaluator(policy) -> dict:
+        m = closed_loop_score(policy, scenarios, None, workers, reference)
+        keys = ("success_rate", "collisions_per_meter", "navigation_time", "reward", "normalized_reward")
+        out = {k: float("nan") if m[k] is None else float(m[k]) for k in keys}
+        out["score"] = m["normalized_reward"] if m["normalized_reward"] is not None else m["reward"]
+        return out
+
+    return evaluator

@@ -134,6 +134,7 @@ class EpisodeLog:
     terms: dict = field(default_factory=dict)       # term -> summed value
     deviations: list = field(default_factory=list)
     clearances: list = field(default_factory=list)
+    states: list = field(default_factory=list)      # PolicyState per step (collect only)
 
 
 class World:
