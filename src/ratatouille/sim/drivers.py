@@ -90,14 +90,16 @@ class ExpertDriver(Driver):
 class MixConfig:
     """When the expert takes the joystick from the MPC, and when it hands it back.
 
-    The expert takes over when the MPC's plan, scored by the expert's model, is
-    worse than the expert's own by more than ``take_gap`` (a person sees trouble
-    coming), and hands back once the gap stays below ``release_gap`` for
-    ``release_steps`` steps (people hold on a little after the danger passes).
+    The judgement is about humans only, as for the person with the joystick:
+    the expert scores the MPC's plan with its own model, and takes over when the
+    humans' share of that score (coming close, colliding, disturbing people)
+    costs more than ``take_cost``; it hands back once that cost stays below
+    ``release_cost`` for ``release_steps`` steps (people hold on a little after
+    the danger has passed).
     """
 
-    take_gap: float = 2.0
-    release_gap: float = 0.7
+    take_cost: float = 1.5
+    release_cost: float = 0.5
     release_steps: int = 4
 
 
@@ -122,11 +124,11 @@ class MixDriver(Driver):
 
     def _act(self, world, st: _MixState):
         plan = st.expert.plan(world)
-        gap = st.expert.last_value - st.expert.track_value
-        if not st.expert_on and gap > self.mix.take_gap:
+        cost = st.expert.track_human_cost
+        if not st.expert_on and cost > self.mix.take_cost:
             st.expert_on, st.calm = True, 0
         elif st.expert_on:
-            st.calm = st.calm + 1 if gap < self.mix.release_gap else 0
+            st.calm = st.calm + 1 if cost < self.mix.release_cost else 0
             if st.calm >= self.mix.release_steps:
                 st.expert_on = False
         if st.expert_on:

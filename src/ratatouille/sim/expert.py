@@ -82,6 +82,7 @@ class SamplingExpert:
         self.last_value = 0.0
         self.track_plan: np.ndarray | None = None  # the tracker's plan and its score, for the mix driver
         self.track_value = 0.0
+        self.track_human_cost = 0.0
 
     def _to_steps(self, knots: np.ndarray) -> np.ndarray:
         return np.clip(np.einsum("hk,bkc->bhc", self.interp, knots), self.lo, self.hi)
@@ -103,8 +104,12 @@ class SamplingExpert:
             out += [prev, prev * [0.5, 1.0]]
         return np.array(out, dtype=np.float64)
 
-    def evaluate(self, world: World, seq: np.ndarray, preds: list[np.ndarray]) -> np.ndarray:
-        """Predicted discounted reward of each sequence (B, H, 2) from the world's state."""
+    def evaluate(self, world: World, seq: np.ndarray, preds: list[np.ndarray], split: bool = False):
+        """Predicted discounted reward of each sequence (B, H, 2) from the world's state.
+
+        With ``split`` also returns the part of it due to humans (collisions,
+        closeness, comfort and disturbance; <= 0), which the mix driver judges by.
+        """
         c, rw, sim = self.cfg, self.rw, self.sim
         b, h, _ = seq.shape
         dt = sim.dt
@@ -118,6 +123,7 @@ class SamplingExpert:
         ended = dev > sim.max_deviation
         r = r + np.where(ended, rw.path_scale * rw.corridor - c.fail_extra, 0.0)
 
+        hum = np.zeros_like(r)
         if world.pos.shape[0]:
             radii = sim.robot_radius + sim.human_radius
             t = dt * np.arange(1, h + 1)
@@ -129,10 +135,11 @@ class SamplingExpert:
             eff = clear - margin
             hit = np.any(eff <= 0.0, axis=-1)
             close = np.min(eff, axis=-1) < rw.too_close_clearance
-            r = r + np.where(hit, rw.collision - c.fail_extra, np.where(close, rw.too_close, 0.0))
-            r = r - c.comfort_weight * np.sum(np.clip(c.comfort - eff, 0.0, None) ** 2, axis=-1)
+            hum = np.where(hit, rw.collision - c.fail_extra, np.where(close, rw.too_close, 0.0))
+            hum = hum - c.comfort_weight * np.sum(np.clip(c.comfort - eff, 0.0, None) ** 2, axis=-1)
             dyn = clear[..., world.dynamic]
-            r = r - c.disturb_weight * np.sum(np.clip(1.0 - dyn / rw.disturb_radius, 0.0, 1.0), axis=-1)
+            hum = hum - c.disturb_weight * np.sum(np.clip(1.0 - dyn / rw.disturb_radius, 0.0, 1.0), axis=-1)
+            r = r + hum
             ended = ended | hit
 
         # Goal: the episode ends there, so nothing after it counts (and nothing is lost).
@@ -151,7 +158,10 @@ class SamplingExpert:
         r = r - c.smooth_weight * np.abs(np.diff(np.concatenate(
             [np.full((b, 1), world.cmd_hist[-1][1] if world.cmd_hist else 0.0), seq[..., 1]], axis=1), axis=1))
         disc = c.gamma ** np.arange(h)
-        return np.sum(r * alive * disc, axis=1)
+        total = np.sum(r * alive * disc, axis=1)
+        if split:
+            return total, np.sum(hum * alive * disc, axis=1)
+        return total
 
     def plan(self, world: World) -> np.ndarray:
         """The best (H, 2) sequence found this step."""
@@ -169,7 +179,8 @@ class SamplingExpert:
         mean = cand[-2] if self.best_knots is not None else cand[0]
         std = np.tile(c.std, (c.knots, 1))
         best_val, best = -np.inf, cand[0]
-        self.track_plan, self.track_value = track, float(self.evaluate(world, track[None], preds)[0])
+        tv, th = self.evaluate(world, track[None], preds, split=True)
+        self.track_plan, self.track_value, self.track_human_cost = track, float(tv[0]), float(-th[0])
         pool = cand
         for _ in range(c.iters):
             noise = self.rng.standard_normal((c.samples, c.knots, 2)) * std
