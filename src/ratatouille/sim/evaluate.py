@@ -28,7 +28,7 @@ from .scenarios import Scenario, episodes, load_scenarios
 from .world import World
 
 # Bump when the simulator, reward or expert change behaviour: cached expert references are keyed by it.
-SIM_VERSION = "sim-1"
+SIM_VERSION = "sim-2"
 
 
 def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[int] = frozenset(),

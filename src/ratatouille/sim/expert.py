@@ -34,8 +34,8 @@ from .world import World, wrap_angle
 class ExpertConfig:
     """Planner parameters (the reward weights come from the scenario's RewardConfig)."""
 
-    horizon: int = 12          # steps (3 s)
-    knots: int = 4             # control points per sequence
+    horizon: int = 16          # steps (4 s): 3 s froze or cornered the robot more often in dense crossings
+    knots: int = 5             # control points per sequence
     samples: int = 128
     elites: int = 12
     iters: int = 3
@@ -43,8 +43,8 @@ class ExpertConfig:
     v_min: float = 0.02
     gamma: float = 0.96
     margin0: float = 0.04      # m, clearance margin at the first step
-    margin_rate: float = 0.12  # m per second of look-ahead, dynamic humans only
-    comfort: float = 0.45      # m, clearance below which a soft cost starts
+    margin_rate: float = 0.06  # m per second of look-ahead, dynamic humans only
+    comfort: float = 0.35      # m, clearance below which a soft cost starts
     comfort_weight: float = 6.0
     disturb_weight: float = 1.2
     fail_extra: float = 40.0   # beyond the reward's own penalty: a failure loses the rest of the episode

@@ -24,7 +24,7 @@ class PathTrackingMPC:
     cfg : SimConfig
         Robot limits and dt.
     horizon : int
-        Planned steps (12 = 3 s, the expert's horizon, so the mix compares like with like).
+        Planned steps (16 = 4 s, the expert's horizon, so the mix compares like with like).
     v_ref : float
         Cruise speed along the path, m/s.
     weights : tuple of float
@@ -33,7 +33,7 @@ class PathTrackingMPC:
         Gauss-Newton iterations per control step.
     """
 
-    def __init__(self, cfg: SimConfig, horizon: int = 12, v_ref: float = 1.0,
+    def __init__(self, cfg: SimConfig, horizon: int = 16, v_ref: float = 1.0,
                  weights=(1.0, 0.6, 0.25, 0.4), iters: int = 3):
         self.cfg, self.h, self.v_ref, self.w, self.iters = cfg, horizon, v_ref, weights, iters
         self.lo = np.tile([0.0, -cfg.omega_max], horizon)
