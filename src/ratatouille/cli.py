@@ -3,7 +3,9 @@
 ``ratatouille train``    behaviour cloning from a dataset (also under torchrun)
 ``ratatouille presets``  list the paper's models and the schedules
 ``ratatouille info``     print a checkpoint's config and provenance
-Later subcommands (``eval``, ``collect``, ``demo``, ...) register themselves below.
+``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
+``ratatouille collect``  simulated demonstrations into a dataset
+``ratatouille demo``     collect -> train -> evaluate (the README's main job)
 """
 
 from __future__ import annotations
@@ -28,14 +30,30 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.horizon is not None:
         overrides["policy"] = {"horizon": args.horizon}
     cfg = make_config(args.preset, args.schedule, **overrides)
-    evaluator = None
-    if cfg.best_metric == "closed_loop":
-        from .sim.evaluate import make_closed_loop_evaluator  # needs the simulator
-        evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes)
+    evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes) \
+        if cfg.best_metric == "closed_loop" else None
     summary = train(cfg, args.data, args.out, resume=not args.no_resume, evaluator=evaluator,
                     progress=not args.no_progress, stop_at_step=args.stop_at_step)
     print(json.dumps(summary))
     return 0
+
+
+def make_closed_loop_evaluator(scenarios: str, episodes_per_scenario: int):
+    """The trainer's "best" criterion in closed loop: normalised reward on ``scenarios``."""
+    from .sim.evaluate import closed_loop_score, expert_reference
+    from .sim.scenarios import load_scenarios
+
+    chosen = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in load_scenarios(scenarios)]
+    reference = expert_reference(chosen)  # computed (or read from cache) once, not per evaluation
+
+    def evaluate(policy) -> dict:
+        metrics = closed_loop_score(policy, chosen, reference=reference)
+        score = metrics["normalized_reward"]
+        if score is None:  # the expert's mean return is not positive on these episodes
+            score = metrics["reward"]
+        return {"score": float(score),
+                **{k: float(metrics[k]) for k in ("success_rate", "collisions_per_meter", "reward")}}
+    return evaluate
 
 
 def _cmd_presets(args: argparse.Namespace) -> int:
@@ -102,8 +120,10 @@ def _register_optional(sub) -> None:
     import importlib.util
 
     if importlib.util.find_spec("ratatouille.sim.cli") is not None:
+        from .demo import add_subcommand as add_demo
         from .sim.cli import add_subcommands
         add_subcommands(sub)
+        add_demo(sub)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -127,6 +127,17 @@ def schedule_names() -> list[str]:
     return list(_load_presets()["schedules"])
 
 
+def scaled_schedule(steps: int) -> dict:
+    """Schedule fields for a run of ``steps`` with the paper's ratios (P = steps/40, D = 0.375 steps).
+
+    ``steps`` is rounded up to a multiple of 80 so that P is a multiple of ``eval_every`` (P / 2).
+    """
+    steps = max(80, -(-steps // 80) * 80)
+    period = steps // 40
+    return {"steps": steps, "perturb_period": period, "perturb_decay_start": int(0.375 * steps),
+            "eval_every": period // 2, "log_every": max(1, period // 4), "checkpoint_every": period * 5}
+
+
 def make_config(preset: str, schedule: str = "cpu", state: StateConfig | None = None,
                 **overrides) -> TrainConfig:
     """The :class:`TrainConfig` of a named model and schedule, with optional overrides.
