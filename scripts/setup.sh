@@ -15,6 +15,8 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     echo "[setup] installing ratatouille and its pinned dependencies"
     # torch==2.13.0 is pinned first so pip takes the CPU build on disk, never a CUDA download.
     "$venv/bin/pip" install -q --disable-pip-version-check torch==2.13.0
-    "$venv/bin/pip" install -q --disable-pip-version-check -e "$root[dev]"
+    "$venv/bin/pip" install -q --disable-pip-version-check -e "$root[dev,ros]"
     echo "$want" > "$stamp"
 fi
+# The custom ROS interfaces (msg_defs/), built with rosidl into the venv (skipped when unchanged).
+bash "$root/scripts/build_msgs.sh" "$venv"
