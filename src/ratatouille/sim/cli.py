@@ -64,9 +64,13 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if not args.no_reference and spec != "expert":
         reference = expert_reference(scenarios, args.workers, progress_bar=not args.no_progress)
     out = evaluate(spec, scenarios, args.workers, reference, keep, progress_bar=not args.no_progress)
-    if spec == "expert":  # the expert is its own reference
-        ref = {r.key: r.reward for r in out["results"]}
+    if spec == "expert":  # the expert is its own reference; cache it for later runs
+        from .evaluate import store_reference
         from .metrics import summarize, summarize_by
+        from .scenarios import episodes
+
+        store_reference(episodes(scenarios), out["results"])
+        ref = {r.key: r.reward for r in out["results"]}
 
         out["overall"] = summarize(out["results"], ref)
         out["per_group"] = summarize_by(out["results"], "group", ref)

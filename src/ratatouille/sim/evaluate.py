@@ -156,25 +156,38 @@ def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: boo
     Returns are cached on disk by a hash of each episode's full specification
     and :data:`SIM_VERSION`, so only new episodes are simulated.
     """
-    path = cache_dir() / "expert_reference.json"
-    cache = {}
-    if use_cache and path.exists():
-        try:
-            cache = json.loads(path.read_text())
-        except (OSError, ValueError):
-            cache = {}  # a corrupt cache is rebuilt, never trusted
+    cache = _read_cache() if use_cache else {}
     items = episodes(scenarios)
     missing = [(sc, seed) for sc, seed in items if _episode_key(sc, seed) not in cache]
     if missing:
         res, _ = run_parallel("expert", missing, workers, progress_bar=progress_bar, desc="expert reference")
-        for (sc, seed), r in zip(missing, res):
-            cache[_episode_key(sc, seed)] = r.reward
+        new = {_episode_key(sc, seed): r.reward for (sc, seed), r in zip(missing, res)}
+        cache.update(new)
         if use_cache:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(".tmp")
-            tmp.write_text(json.dumps(cache))
-            tmp.replace(path)
+            _write_cache(new)
     return {f"{sc.name}|{seed}": cache[_episode_key(sc, seed)] for sc, seed in items}
+
+
+def _read_cache() -> dict:
+    path = cache_dir() / "expert_reference.json"
+    try:
+        return json.loads(path.read_text()) if path.exists() else {}
+    except (OSError, ValueError):
+        return {}  # a corrupt cache is rebuilt, never trusted
+
+
+def _write_cache(new: dict) -> None:
+    path = cache_dir() / "expert_reference.json"
+    cache = {**_read_cache(), **new}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(cache))
+    tmp.replace(path)  # atomic: concurrent readers see the old or the new file
+
+
+def store_reference(items: list[tuple[Scenario, int]], results: list[EpisodeResult]) -> None:
+    """Cache the returns of an expert run (``eval --driver expert``) as the reference."""
+    _write_cache({_episode_key(sc, seed): r.reward for (sc, seed), r in zip(items, results)})
 
 
 # ------------------------------------------------------------------ top level
