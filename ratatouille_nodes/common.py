@@ -31,12 +31,17 @@ LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=R
 
 
 def run_node(make_node: Callable[[], Node], argv: list[str] | None = None) -> int:
-    """Init rclpy, spin the node until Ctrl-C or shutdown, then tear down cleanly."""
+    """Init rclpy, spin the node until Ctrl-C or shutdown, then tear down cleanly.
+
+    Returns the process exit code: 0, or the node's ``exit_code`` attribute when it
+    shut the process down itself.
+    """
     if os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE") != "LOCALHOST":
         print("refusing to start: ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST", file=sys.stderr)
         return 2
     rclpy.init(args=argv if argv is not None else sys.argv)
     node = None
+    code = 0
     try:
         node = make_node()
         executor = SingleThreadedExecutor()
@@ -46,10 +51,12 @@ def run_node(make_node: Callable[[], Node], argv: list[str] | None = None) -> in
         pass
     finally:
         if node is not None:
+            # A node may end the process itself (rclpy.shutdown() in a callback) with a verdict.
+            code = int(getattr(node, "exit_code", 0))
             node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()
-    return 0
+    return code
 
 
 def declare(node: Node, **params) -> dict:
