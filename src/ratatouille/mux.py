@@ -1,0 +1,387 @@
+"""The override mux: the expert's joystick supersedes the autonomous source, with an e-stop lock.
+
+ROS-free: the ``override_mux`` node feeds it plain values and the node clock's time, so
+every decision is a deterministic function of the inputs and ``now`` (tested without ROS).
+
+Semantics follow the Jackal's twist_mux (FACTS.md section 3) with the differences the
+project needs:
+
+* priority: e-stop lock > joystick (while its deadman is held) > autonomous source
+  (the MPC while collecting, the policy when deployed);
+* a source is *fresh* for ``timeout`` seconds after its last accepted message (receipt
+  time, as twist_mux), then stale;
+* unlike twist_mux, when no source is fresh the mux outputs an explicit zero command, and
+  every output carries a :class:`MuxOutput` status (active source, whether the expert
+  overrides, e-stop, a human-readable reason);
+* outputs are clamped to the limits; non-finite inputs are dropped (the source counts as
+  not updated) and reported;
+* time going backwards (a simulation-time reset) clears every source's freshness rather
+  than trusting receipt times from the "future"; the e-stop lock survives the reset.
+
+The joystick is mapped as ROS 2 teleop_twist_joy maps a sensor_msgs/Joy: holding the
+enable (deadman) button drives with the normal scales, holding the turbo button drives
+with the turbo scales (in teleop_twist_joy the turbo button enables on its own too),
+releasing both hands control back.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+from typing import Sequence
+
+#: Values of :attr:`MuxOutput.active_source`.
+SOURCES = ("joystick", "autonomous", "none")
+
+
+@dataclass(frozen=True)
+class JoyMapping:
+    """How a sensor_msgs/Joy becomes (v, omega), as teleop_twist_joy does.
+
+    Parameters
+    ----------
+    enable_button : int
+        Deadman button index (4 = L1 on the Jackal's controller).  Negative: none, so the
+        joystick can never drive (``require_enable_button`` of teleop_twist_joy is
+        deliberately not offered: an override without a deadman is unsafe).
+    enable_turbo_button : int
+        Turbo button index (5 = R1); held, it drives with the turbo scales. Negative: none.
+    axis_linear, axis_angular : int
+        Axes for forward speed (1: left stick up/down) and yaw rate (0: left stick left/right).
+    scale_linear, scale_linear_turbo : float
+        m/s at full deflection, normal and turbo.
+    scale_angular, scale_angular_turbo : float
+        rad/s at full deflection, normal and turbo.
+    """
+
+    enable_button: int = 4
+    enable_turbo_button: int = 5
+    axis_linear: int = 1
+    axis_angular: int = 0
+    scale_linear: float = 0.5
+    scale_linear_turbo: float = 1.0
+    scale_angular: float = 1.0
+    scale_angular_turbo: float = 1.0
+
+
+@dataclass(frozen=True)
+class MuxConfig:
+    """Timeouts and output limits of the override mux.
+
+    Parameters
+    ----------
+    joy : JoyMapping
+        Joystick mapping.
+    joy_timeout, autonomous_timeout : float
+        Seconds a source stays fresh after its last accepted message (0.5 s, as the
+        Jackal's twist_mux).
+    estop_timeout : float
+        When > 0 the e-stop is a heartbeat: without an e-stop message for this long the
+        mux locks. 0 (default): the last e-stop message holds forever (a latched topic).
+    estop_initially_locked : bool
+        Lock state before any e-stop message arrives (default unlocked, so a stack without
+        an operator console still drives).
+    v_min, v_max : float
+        Output linear-speed limits, m/s. ``v_min`` defaults to 0 because the policy's
+        action space has no reverse (v in [0, v_max]): a reversing expert command would be
+        a demonstration the policy cannot imitate and would be recorded as the executed
+        command. Set it negative to let the expert back the robot out by hand.
+    omega_max : float
+        Output yaw-rate limit, rad/s (symmetric).
+    """
+
+    joy: JoyMapping = field(default_factory=JoyMapping)
+    joy_timeout: float = 0.5
+    autonomous_timeout: float = 0.5
+    estop_timeout: float = 0.0
+    estop_initially_locked: bool = False
+    v_min: float = 0.0
+    v_max: float = 1.0
+    omega_max: float = 1.0
+
+    def __post_init__(self):
+        for name in ("joy_timeout", "autonomous_timeout", "estop_timeout", "v_min", "v_max", "omega_max"):
+            value = getattr(self, name)
+            if not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"mux option {name} must be a finite number, got {value!r}")
+        if self.joy_timeout <= 0 or self.autonomous_timeout <= 0:
+            raise ValueError(f"mux timeouts must be > 0 s, got joy_timeout={self.joy_timeout}, "
+                             f"autonomous_timeout={self.autonomous_timeout}")
+        if self.estop_timeout < 0:
+            raise ValueError(f"estop_timeout must be >= 0 (0 = latched), got {self.estop_timeout}")
+        if not self.v_min <= 0.0 <= self.v_max:
+            # Zero must be a legal output: it is what the mux sends when it has nothing.
+            raise ValueError(f"need v_min <= 0 <= v_max, got v_min={self.v_min}, v_max={self.v_max}")
+        if self.omega_max < 0:
+            raise ValueError(f"omega_max must be >= 0, got {self.omega_max}")
+        for f in fields(JoyMapping):
+            value = getattr(self.joy, f.name)
+            if f.name.startswith("scale") and not math.isfinite(value):
+                raise ValueError(f"joystick {f.name} must be finite, got {value!r}")
+
+    @classmethod
+    def from_flat(cls, d: dict) -> "MuxConfig":
+        """Build from one flat mapping holding both mux and :class:`JoyMapping` keys."""
+        d = dict(d)
+        joy_keys = {f.name for f in fields(JoyMapping)}
+        mux_keys = {f.name for f in fields(cls)} - {"joy"}
+        bad = sorted(set(d) - joy_keys - mux_keys)
+        if bad:
+            raise ValueError(f"unknown mux option(s) {bad}")
+        joy = JoyMapping(**{k: d.pop(k) for k in list(d) if k in joy_keys})
+        return replace(cls(joy=joy), **d)
+
+
+@dataclass(frozen=True)
+class MuxOutput:
+    """One output command with its status.
+
+    Attributes
+    ----------
+    v, omega : float
+        The command (always finite and within the limits).
+    active_source : str
+        ``"joystick"``, ``"autonomous"`` or ``"none"`` (zero command).
+    expert_override : bool
+        The joystick's deadman is held and it is driving.
+    estop : bool
+        The e-stop lock is engaged.
+    reason : str
+        Human readable: why this source, or why zero.
+    clamped : bool
+        The selected command was outside the limits and was clamped.
+    events : tuple of str
+        Inputs dropped, time resets and the like since the previous output (for logging).
+    """
+
+    v: float
+    omega: float
+    active_source: str
+    expert_override: bool
+    estop: bool
+    reason: str
+    clamped: bool = False
+    events: tuple = ()
+
+
+@dataclass
+class _Source:
+    """Last accepted command of one source; ``received`` is the mux time of acceptance."""
+
+    name: str
+    timeout: float
+    v: float = 0.0
+    omega: float = 0.0
+    received: float | None = None
+    last_stamp: float | None = None
+    engaged: bool = True  # joystick only: deadman (or turbo) held in the last message
+
+    def age(self, now: float) -> float | None:
+        return None if self.received is None else now - self.received
+
+    def fresh(self, now: float) -> bool:
+        age = self.age(now)
+        return age is not None and 0.0 <= age <= self.timeout
+
+    def reset(self) -> None:
+        self.received, self.last_stamp = None, None
+
+
+def _finite(*values) -> bool:
+    try:
+        return all(math.isfinite(float(x)) for x in values)
+    except (TypeError, ValueError):
+        return False
+
+
+class OverrideMux:
+    """Joystick-over-autonomous command mux with an e-stop lock.
+
+    Feed it with :meth:`joy`, :meth:`autonomous` and :meth:`estop`, each with the current
+    time ``now`` (seconds, the node clock), and call :meth:`output` at the output rate.
+    It never reads a clock, so it is a deterministic function of its inputs.
+
+    Parameters
+    ----------
+    config : MuxConfig, optional
+        Timeouts, limits and the joystick mapping.
+    """
+
+    def __init__(self, config: MuxConfig | None = None):
+        self.config = config or MuxConfig()
+        self._joy = _Source("joystick", self.config.joy_timeout, engaged=False)
+        self._auto = _Source("autonomous", self.config.autonomous_timeout)
+        self._locked = bool(self.config.estop_initially_locked)
+        self._estop_received: float | None = None
+        self._last_now: float | None = None
+        self._events: list[str] = []
+
+    # ------------------------------------------------------------------ time
+    def _advance(self, now: float) -> bool:
+        """Track ``now``; on time going backwards forget every source's freshness.
+
+        Returns False (and records why) when ``now`` itself is unusable.
+        """
+        if not _finite(now):
+            self._event(f"ignored a non-finite time {now!r}")
+            return False
+        now = float(now)
+        if self._last_now is not None and now < self._last_now:
+            # A sim-time reset (or a clock jump): receipt times are now in the future and
+            # stamps incomparable, so nothing is fresh until it speaks again. The e-stop
+            # lock is a latched state, not a stream, so it is kept.
+            self._event(f"time went backwards by {self._last_now - now:.3f} s (sim time reset?): "
+                        "all sources reset to stale")
+            self._joy.reset()
+            self._auto.reset()
+            if self._estop_received is not None:
+                self._estop_received = now
+        self._last_now = now
+        return True
+
+    def _event(self, text: str) -> None:
+        # Bounded, so a flood of garbage between outputs cannot grow memory.
+        if len(self._events) < 32:
+            self._events.append(text)
+
+    def _stamp_ok(self, src: _Source, stamp: float | None, now: float) -> bool:
+        """Reject out-of-order and stale-on-arrival stamped messages (stamp 0/None: unstamped)."""
+        if stamp is None or stamp == 0.0:
+            return True
+        if not _finite(stamp):
+            self._event(f"{src.name} message dropped: non-finite stamp {stamp!r}")
+            return False
+        stamp = float(stamp)
+        if src.last_stamp is not None and stamp < src.last_stamp:
+            if src.last_stamp > now + src.timeout:
+                # The remembered stamp is from the future of our clock: the source's
+                # clock was reset. Start over from this message.
+                src.last_stamp = None
+            else:
+                self._event(f"{src.name} message dropped: out of order (stamp {stamp:.3f} s "
+                            f"older than the last accepted {src.last_stamp:.3f} s)")
+                return False
+        if now - stamp > src.timeout:
+            self._event(f"{src.name} message dropped: stale on arrival (stamp {now - stamp:.3f} s old, "
+                        f"timeout {src.timeout} s)")
+            return False
+        # A stamp ahead of our clock (another clock, small skew) is accepted: freshness
+        # is judged by receipt time, as twist_mux does.
+        return True
+
+    # ------------------------------------------------------------------ inputs
+    def joy(self, axes: Sequence[float], buttons: Sequence[int], now: float,
+            stamp: float | None = None) -> bool:
+        """A sensor_msgs/Joy's content; returns whether it was accepted.
+
+        Missing axes read 0 and missing buttons read released, as teleop_twist_joy.
+        """
+        if not self._advance(now):
+            return False
+        m = self.config.joy
+        try:
+            axes = [float(a) for a in axes]
+            buttons = [int(b) for b in buttons]
+        except (TypeError, ValueError, OverflowError) as exc:
+            self._event(f"joystick message dropped: malformed axes/buttons ({exc})")
+            return False
+
+        def axis(i: int) -> float:
+            return axes[i] if 0 <= i < len(axes) else 0.0
+
+        def button(i: int) -> bool:
+            return 0 <= i < len(buttons) and buttons[i] != 0
+
+        a_lin, a_ang = axis(m.axis_linear), axis(m.axis_angular)
+        if not _finite(a_lin, a_ang):
+            self._event(f"joystick message dropped: non-finite axes (linear {a_lin}, angular {a_ang})")
+            return False
+        if not self._stamp_ok(self._joy, stamp, now):
+            return False
+        turbo, enable = button(m.enable_turbo_button), button(m.enable_button)
+        if turbo:
+            s_lin, s_ang = m.scale_linear_turbo, m.scale_angular_turbo
+        else:
+            s_lin, s_ang = m.scale_linear, m.scale_angular
+        # Axes are [-1, 1] by the Joy contract; clip so a broken driver cannot ask for more
+        # than full deflection.
+        self._joy.v = s_lin * min(max(a_lin, -1.0), 1.0)
+        self._joy.omega = s_ang * min(max(a_ang, -1.0), 1.0)
+        self._joy.engaged = turbo or enable
+        self._joy.received = float(now)
+        if stamp:
+            self._joy.last_stamp = float(stamp)
+        return True
+
+    def autonomous(self, v: float, omega: float, now: float, stamp: float | None = None) -> bool:
+        """A command of the autonomous source; returns whether it was accepted."""
+        if not self._advance(now):
+            return False
+        if not _finite(v, omega):
+            self._event(f"autonomous command dropped: non-finite (v={v}, omega={omega})")
+            return False
+        if not self._stamp_ok(self._auto, stamp, now):
+            return False
+        self._auto.v, self._auto.omega = float(v), float(omega)
+        self._auto.received = float(now)
+        if stamp:
+            self._auto.last_stamp = float(stamp)
+        return True
+
+    def estop(self, locked: bool, now: float) -> None:
+        """The e-stop lock: True locks (zero output) until a False arrives."""
+        if not self._advance(now):
+            return
+        self._locked = bool(locked)
+        self._estop_received = float(now)
+
+    # ------------------------------------------------------------------ output
+    @staticmethod
+    def _describe(src: _Source, now: float) -> str:
+        age = src.age(now)
+        if age is None:
+            return f"{src.name} silent"
+        return f"{src.name} stale ({age:.2f} s > {src.timeout} s)"
+
+    def output(self, now: float) -> MuxOutput:
+        """The command to publish at ``now``, with its status; always finite and in limits."""
+        ok = self._advance(now)
+        events, self._events = tuple(self._events), []
+        c = self.config
+        if not ok:
+            return MuxOutput(0.0, 0.0, "none", False, self._locked, "no usable time: zero", events=events)
+
+        locked = self._locked
+        why_locked = "e-stop locked"
+        if c.estop_timeout > 0:
+            age = None if self._estop_received is None else now - self._estop_received
+            if age is None or not 0.0 <= age <= c.estop_timeout:
+                locked, why_locked = True, (f"e-stop heartbeat missing (> {c.estop_timeout} s)"
+                                            if not self._locked else why_locked)
+        if locked:
+            return MuxOutput(0.0, 0.0, "none", False, True, f"{why_locked}: zero", events=events)
+
+        if self._joy.fresh(now) and self._joy.engaged:
+            v, w, clamped = self._clamp(self._joy.v, self._joy.omega)
+            reason = "joystick: deadman held, expert overrides" + (" (clamped)" if clamped else "")
+            return MuxOutput(v, w, "joystick", True, False, reason, clamped, events)
+
+        if self._auto.fresh(now):
+            v, w, clamped = self._clamp(self._auto.v, self._auto.omega)
+            if self._joy.fresh(now):
+                lead = "autonomous: deadman released"
+            else:
+                lead = f"autonomous ({self._describe(self._joy, now)})"
+            return MuxOutput(v, w, "autonomous", False, False, lead + (" (clamped)" if clamped else ""),
+                             clamped, events)
+
+        joy_state = ("joystick deadman released" if self._joy.fresh(now)
+                     else self._describe(self._joy, now))
+        reason = f"no fresh source ({joy_state}, {self._describe(self._auto, now)}): zero"
+        return MuxOutput(0.0, 0.0, "none", False, False, reason, events=events)
+
+    def _clamp(self, v: float, omega: float) -> tuple[float, float, bool]:
+        c = self.config
+        cv = min(max(v, c.v_min), c.v_max)
+        cw = min(max(omega, -c.omega_max), c.omega_max)
+        return cv, cw, (cv != v or cw != omega)

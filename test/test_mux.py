@@ -1,0 +1,278 @@
+"""OverrideMux: priorities, timeouts, e-stop, limits and garbage inputs, without ROS."""
+
+import math
+
+import numpy as np
+import pytest
+
+from ratatouille.mux import JoyMapping, MuxConfig, OverrideMux
+
+DEADMAN, TURBO = 4, 5
+
+
+def joy_msg(lin=0.0, ang=0.0, deadman=True, turbo=False):
+    """Axes/buttons as a Jackal controller sends them: axis 1 linear, axis 0 angular."""
+    axes = [ang, lin, 0.0, 0.0, 0.0, 0.0]
+    buttons = [0] * 12
+    buttons[DEADMAN] = int(deadman)
+    buttons[TURBO] = int(turbo)
+    return axes, buttons
+
+
+def test_zero_when_nothing_ever_arrived():
+    out = OverrideMux().output(0.0)
+    assert (out.v, out.omega, out.active_source, out.expert_override, out.estop) == (0.0, 0.0, "none", False, False)
+    assert "silent" in out.reason
+
+
+def test_autonomous_drives_when_alone():
+    mux = OverrideMux()
+    mux.autonomous(0.4, -0.2, now=1.0)
+    out = mux.output(1.1)
+    assert (out.v, out.omega, out.active_source, out.expert_override) == (0.4, -0.2, "autonomous", False)
+
+
+def test_joystick_mapping_as_teleop_twist_joy():
+    mux = OverrideMux()
+    mux.joy(*joy_msg(lin=1.0, ang=-0.5), now=0.0)
+    out = mux.output(0.0)
+    assert out.active_source == "joystick" and out.expert_override
+    assert out.v == pytest.approx(0.5) and out.omega == pytest.approx(-0.5)   # scale 0.5 / 1.0
+    mux.joy(*joy_msg(lin=0.8, ang=0.3, deadman=False, turbo=True), now=0.05)  # turbo alone enables
+    out = mux.output(0.05)
+    assert out.active_source == "joystick"
+    assert out.v == pytest.approx(0.8) and out.omega == pytest.approx(0.3)    # turbo 1.0 / 1.0
+
+
+def test_joystick_mapping_is_configurable():
+    cfg = MuxConfig(joy=JoyMapping(enable_button=0, axis_linear=3, axis_angular=2, scale_linear=0.2,
+                                   scale_angular=0.5))
+    mux = OverrideMux(cfg)
+    mux.joy([0.0, 0.0, 1.0, 1.0], [1], now=0.0)
+    out = mux.output(0.0)
+    assert (out.v, out.omega) == (pytest.approx(0.2), pytest.approx(0.5))
+
+
+def test_joystick_wins_whenever_deadman_held_and_autonomous_returns_after_release():
+    mux = OverrideMux()
+    t = 0.0
+    for k in range(40):  # 2 s at 20 Hz, both sources streaming
+        mux.autonomous(0.9, 0.5, now=t)
+        mux.joy(*joy_msg(lin=0.2, ang=-1.0, deadman=True), now=t + 0.01)
+        out = mux.output(t + 0.02)
+        assert out.active_source == "joystick" and out.expert_override
+        assert (out.v, out.omega) == (pytest.approx(0.1), pytest.approx(-1.0))
+        t += 0.05
+    # Release: the joystick keeps publishing (joy_node autorepeat) without the deadman.
+    mux.joy(*joy_msg(lin=0.2, deadman=False), now=t)
+    mux.autonomous(0.9, 0.5, now=t)
+    out = mux.output(t + 0.01)
+    assert out.active_source == "autonomous" and not out.expert_override
+    assert (out.v, out.omega) == (0.9, 0.5)
+    assert "released" in out.reason
+
+
+def test_deadman_with_centred_sticks_is_a_stop_override():
+    mux = OverrideMux()
+    mux.autonomous(0.9, 0.5, now=0.0)
+    mux.joy(*joy_msg(deadman=True), now=0.0)
+    out = mux.output(0.1)
+    assert (out.v, out.omega, out.active_source, out.expert_override) == (0.0, 0.0, "joystick", True)
+
+
+def test_autonomous_returns_only_if_fresh_after_release():
+    mux = OverrideMux()
+    mux.autonomous(0.9, 0.0, now=0.0)
+    mux.joy(*joy_msg(lin=0.5), now=0.0)
+    mux.joy(*joy_msg(deadman=False), now=0.7)
+    out = mux.output(0.7)  # the autonomous command is 0.7 s old: stale
+    assert out.active_source == "none" and out.v == 0.0
+    mux.autonomous(0.3, 0.0, now=0.75)
+    assert mux.output(0.8).active_source == "autonomous"
+
+
+def test_stale_joystick_falls_back_like_twist_mux():
+    mux = OverrideMux()
+    mux.joy(*joy_msg(lin=1.0), now=0.0)
+    assert mux.output(0.5).active_source == "joystick"          # exactly at the timeout: fresh
+    assert mux.output(0.51).active_source == "none"             # then stale
+    mux.autonomous(0.2, 0.0, now=0.6)
+    out = mux.output(0.6)
+    assert out.active_source == "autonomous" and "joystick stale" in out.reason
+
+
+def test_zero_when_all_sources_stale():
+    mux = OverrideMux(MuxConfig(joy_timeout=0.3, autonomous_timeout=0.2))
+    mux.autonomous(0.5, 0.5, now=0.0)
+    mux.joy(*joy_msg(lin=1.0), now=0.0)
+    assert mux.output(0.25).active_source == "joystick"
+    out = mux.output(0.31)
+    assert (out.v, out.omega, out.active_source) == (0.0, 0.0, "none")
+    assert "joystick stale" in out.reason and "autonomous stale" in out.reason
+
+
+def test_estop_lock_holds_until_released():
+    mux = OverrideMux()
+    mux.estop(True, now=0.0)
+    for k in range(100):  # 10 s of both sources insisting
+        t = 0.1 * k
+        mux.autonomous(1.0, 1.0, now=t)
+        mux.joy(*joy_msg(lin=1.0, ang=1.0), now=t)
+        out = mux.output(t)
+        assert (out.v, out.omega, out.active_source, out.estop, out.expert_override) == (0.0, 0.0, "none", True, False)
+        assert "e-stop" in out.reason
+    mux.estop(False, now=10.0)
+    mux.joy(*joy_msg(lin=1.0), now=10.0)
+    out = mux.output(10.0)
+    assert out.active_source == "joystick" and not out.estop
+
+
+def test_estop_survives_time_reset_and_heartbeat_mode():
+    mux = OverrideMux()
+    mux.estop(True, now=100.0)
+    mux.autonomous(0.5, 0.0, now=1.0)  # sim time reset
+    assert mux.output(1.0).estop
+    hb = OverrideMux(MuxConfig(estop_timeout=1.0))
+    assert hb.output(0.0).estop                   # no heartbeat yet: locked
+    hb.estop(False, now=0.0)
+    hb.autonomous(0.5, 0.0, now=0.5)
+    assert hb.output(0.5).active_source == "autonomous"
+    hb.autonomous(0.5, 0.0, now=1.4)
+    out = hb.output(1.5)                          # heartbeat 1.5 s old
+    assert out.estop and out.v == 0.0 and "heartbeat" in out.reason
+
+
+def test_clamps_to_limits_no_reverse_by_default():
+    mux = OverrideMux()
+    mux.autonomous(5.0, -7.0, now=0.0)
+    out = mux.output(0.0)
+    assert (out.v, out.omega, out.clamped) == (1.0, -1.0, True)
+    mux.joy(*joy_msg(lin=-1.0, ang=1.0, turbo=True), now=0.0)
+    out = mux.output(0.0)
+    assert (out.v, out.omega) == (0.0, 1.0)       # v_min 0: the action space has no reverse
+    rev = OverrideMux(MuxConfig(v_min=-0.5))
+    rev.joy(*joy_msg(lin=-1.0, turbo=True), now=0.0)
+    assert rev.output(0.0).v == -0.5
+
+
+def test_nan_and_inf_inputs_are_dropped_and_reported():
+    mux = OverrideMux()
+    mux.autonomous(0.3, 0.1, now=0.0)
+    assert not mux.autonomous(float("nan"), 0.0, now=0.2)
+    assert not mux.autonomous(0.1, float("inf"), now=0.3)
+    out = mux.output(0.4)
+    assert (out.v, out.omega, out.active_source) == (0.3, 0.1, "autonomous")  # the last good one
+    assert any("non-finite" in e for e in out.events)
+    assert mux.output(0.55).active_source == "none"   # NaN did not refresh the source
+    assert not mux.joy([float("nan"), 1.0], [0, 0, 0, 0, 1], now=0.6)
+    assert not mux.joy(["x"], [1], now=0.6)
+    assert mux.output(0.6).active_source == "none"
+    assert mux.output(0.6).events == ()               # events are reported once
+
+
+def test_short_joy_messages_read_zero_and_released():
+    mux = OverrideMux()
+    assert mux.joy([0.5], [1, 1], now=0.0)            # no axis 1, no button 4
+    assert mux.output(0.0).active_source == "none"
+    assert mux.joy([], [0, 0, 0, 0, 1], now=0.0)      # deadman, no axes: a stop override
+    out = mux.output(0.0)
+    assert (out.active_source, out.v, out.omega) == ("joystick", 0.0, 0.0)
+
+
+def test_out_of_order_and_stale_stamps():
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=9.95)
+    assert not mux.autonomous(0.9, 0.0, now=10.05, stamp=9.90)   # older than the last accepted
+    assert mux.output(10.05).v == 0.5
+    assert not mux.autonomous(0.9, 0.0, now=10.1, stamp=9.0)     # stale on arrival
+    assert mux.autonomous(0.7, 0.0, now=10.1, stamp=0.0)         # unstamped: accepted
+    assert mux.autonomous(0.6, 0.0, now=10.1, stamp=12.0)        # another clock, ahead: accepted
+    assert mux.autonomous(0.4, 0.0, now=10.2, stamp=10.15)       # source clock was reset vs last 12.0
+    assert mux.output(10.2).v == 0.4
+
+
+def test_time_going_backwards_resets_sources():
+    mux = OverrideMux()
+    mux.autonomous(0.5, 0.0, now=50.0)
+    assert mux.output(50.1).active_source == "autonomous"
+    out = mux.output(0.1)                                  # sim time restarted
+    assert out.active_source == "none" and any("backwards" in e for e in out.events)
+    mux.autonomous(0.2, 0.0, now=0.2, stamp=0.2)
+    assert mux.output(0.25).v == 0.2
+
+
+def test_bad_config_rejected():
+    for bad in (dict(joy_timeout=0.0), dict(v_min=0.1), dict(v_max=-1.0), dict(omega_max=float("nan")),
+                dict(estop_timeout=-1.0)):
+        with pytest.raises(ValueError):
+            MuxConfig(**bad)
+    with pytest.raises(ValueError, match="unknown"):
+        MuxConfig.from_flat({"bogus": 1})
+    cfg = MuxConfig.from_flat({"scale_linear": 0.3, "v_max": 0.8})
+    assert cfg.joy.scale_linear == 0.3 and cfg.v_max == 0.8
+
+
+def _garbage(rng):
+    r = rng.random()
+    if r < 0.2:
+        return float(rng.choice([np.nan, np.inf, -np.inf]))
+    if r < 0.4:
+        return float(rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(0, 300))
+    return float(rng.uniform(-3, 3))
+
+
+def test_randomised_inputs_never_nan_over_limit_or_stale():
+    """Fuzz: bursts, silences, garbage values, jittered and backward time; check each output
+    against an independent oracle of what is fresh."""
+    rng = np.random.default_rng(1234)
+    cfg = MuxConfig()
+    for episode in range(60):
+        mux = OverrideMux(cfg)
+        t = float(rng.uniform(0, 1000))
+        last_joy = last_auto = None   # (time, engaged) of accepted messages, per the oracle
+        locked = False
+        for _ in range(300):
+            kind = rng.random()
+            if kind < 0.03:                     # time goes backwards
+                t_new = max(0.0, t - float(rng.uniform(0.01, 100)))
+                if t_new < t:
+                    last_joy = last_auto = None
+                t = t_new
+            elif kind < 0.10:                   # silence
+                t += float(rng.uniform(0.3, 2.0))
+            else:
+                t += float(rng.exponential(0.02))
+            n_events = int(rng.integers(0, 6))  # bursts of several messages at once
+            for _ in range(n_events):
+                e = rng.random()
+                if e < 0.45:
+                    axes = [_garbage(rng) for _ in range(int(rng.integers(0, 6)))]
+                    buttons = [int(rng.integers(0, 2)) for _ in range(int(rng.integers(0, 8)))]
+                    if mux.joy(axes, buttons, now=t):
+                        engaged = any(i < len(buttons) and buttons[i] for i in (DEADMAN, TURBO))
+                        last_joy = (t, engaged)
+                elif e < 0.9:
+                    stamp = None if rng.random() < 0.5 else t - float(rng.uniform(-0.1, 0.8))
+                    if mux.autonomous(_garbage(rng), _garbage(rng), now=t, stamp=stamp):
+                        last_auto = t
+                elif e < 0.95:
+                    locked = bool(rng.random() < 0.5)
+                    mux.estop(locked, now=t)
+            out = mux.output(t)
+            assert math.isfinite(out.v) and math.isfinite(out.omega)
+            assert cfg.v_min <= out.v <= cfg.v_max and -cfg.omega_max <= out.omega <= cfg.omega_max
+            assert out.active_source in ("joystick", "autonomous", "none")
+            joy_fresh = last_joy is not None and t - last_joy[0] <= cfg.joy_timeout
+            auto_fresh = last_auto is not None and t - last_auto <= cfg.autonomous_timeout
+            if locked:
+                expected = "none"
+            elif joy_fresh and last_joy[1]:
+                expected = "joystick"
+            elif auto_fresh:
+                expected = "autonomous"
+            else:
+                expected = "none"
+            assert out.active_source == expected, (episode, t, out)
+            assert out.estop == locked and out.expert_override == (expected == "joystick")
+            if expected == "none":
+                assert (out.v, out.omega) == (0.0, 0.0)
