@@ -3,6 +3,8 @@
 ``ratatouille train``    behaviour cloning from a dataset (also under torchrun)
 ``ratatouille presets``  list the paper's models and the schedules
 ``ratatouille info``     print a checkpoint's config and provenance
+``ratatouille launch``   start a stack of ROS nodes as separate processes
+``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
 ``ratatouille collect``  simulated demonstrations into a dataset
 ``ratatouille demo``     collect -> train -> evaluate (the README's main job)
@@ -16,6 +18,9 @@ import logging
 import sys
 
 log = logging.getLogger("ratatouille")
+
+#: The shipped policy the main job runs (see models/ for its card).
+SHIPPED_MODEL = "models/ratatouille_cpu.pt"
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
@@ -111,6 +116,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("checkpoint")
     p.set_defaults(func=_cmd_info)
 
+    from .launch import add_subcommand as add_launch
+    from .stack_eval import add_subcommand as add_stack_eval
+    add_launch(sub)
+    add_stack_eval(sub, SHIPPED_MODEL)
     _register_optional(sub)
     return parser
 

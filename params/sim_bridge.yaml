@@ -1,0 +1,18 @@
+# sim_bridge: one simulator episode for the ROS stack (see ratatouille_nodes/sim_bridge.py).
+/**:
+  ros__parameters:
+    scenarios: suite27          # scenario file or shipped suite name
+    scenario: ""                # scenario name in that file ("" = the first)
+    seed: -1                    # episode seed (-1 = the scenario's first listed seed)
+    real_time_factor: 1.0       # sim seconds per wall second
+    clock_period: 0.01          # sim seconds per /clock tick
+    pose_rate_hz: 20.0          # /vtr/odometry rate (sim time)
+    detection_rate_hz: 10.0     # ground-truth detections, as the Ouster's 10 Hz
+    ready_timeout: 60.0         # wall seconds to wait for the stack to drive
+    result_file: ""             # where to write the episode result as JSON ("" = none)
+    world_frame: world
+    robot_frame: base_link
+    sensor_frame: os_sensor
+    sensor_offset: [0.0, 0.0, 0.0]   # os_sensor in base_link: x, y, yaw
+    detection_range: 30.0
+    publish_detections: true

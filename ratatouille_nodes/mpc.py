@@ -1,0 +1,89 @@
+"""mpc: the simulator's human-blind path-tracking MPC as a node (VT&R3's `/vtr/command` stand-in).
+
+Subscribes to the localised pose and the taught path, publishes a
+geometry_msgs/Twist on `/vtr/command` (unstamped, as VT&R3 does) at `rate_hz`.
+It stops (publishes zero) when the pose is older than `pose_timeout` or no path
+has arrived: a robot that loses its inputs stops.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry, Path as PathMsg
+from rclpy.node import Node
+
+from ratatouille.paths import PathPolyline
+from ratatouille.sim.mpc import PathTrackingMPC
+from ratatouille.sim.world import SimConfig
+
+from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare, polyline_of_path, pose_of_odometry, run_node
+
+
+@dataclass
+class TrackerView:
+    """What :class:`PathTrackingMPC` reads of a world: pose, path, progress and past commands."""
+
+    path: PathPolyline
+    pose: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    s: float = 0.0
+    cmd_hist: list = field(default_factory=list)
+
+
+class MPCNode(Node):
+    def __init__(self):
+        super().__init__("mpc")
+        p = declare(self, rate_hz=10.0, pose_timeout=0.5, horizon=16, v_ref=1.0, v_max=1.0, omega_max=1.0,
+                    pose_topic="/vtr/odometry", path_topic="/vtr/loc_path", command_topic="/vtr/command")
+        self.p = p
+        self.mpc = PathTrackingMPC(SimConfig(v_max=p["v_max"], omega_max=p["omega_max"]), horizon=p["horizon"],
+                                   v_ref=p["v_ref"])
+        self.view: TrackerView | None = None
+        self.pose_time = None
+        self.pub = self.create_publisher(Twist, p["command_topic"], RELIABLE_QOS)
+        self.create_subscription(Odometry, p["pose_topic"], self._on_pose, SENSOR_QOS)
+        self.create_subscription(PathMsg, p["path_topic"], self._on_path, LATCHED_QOS)
+        self.create_timer(1.0 / p["rate_hz"], self._on_timer)
+
+    def _on_path(self, msg: PathMsg) -> None:
+        try:
+            self.view = TrackerView(polyline_of_path(msg))
+        except ValueError as exc:
+            self.view = None
+            self.get_logger().error(f"taught path rejected: {exc}")
+            return
+        self.mpc.reset()
+        self.get_logger().info(f"taught path: {len(msg.poses)} poses, {self.view.path.length:.1f} m")
+
+    def _on_pose(self, msg: Odometry) -> None:
+        pose = pose_of_odometry(msg)
+        if not np.all(np.isfinite(pose)):
+            self.get_logger().error("non-finite localised pose ignored", throttle_duration_sec=1.0)
+            return
+        if self.view is not None:
+            hint = self.view.s if self.view.cmd_hist else None
+            self.view.pose = pose
+            self.view.s = self.view.path.project(pose[:2], s_hint=hint)
+        self.pose_time = self.get_clock().now()
+
+    def _on_timer(self) -> None:
+        cmd = Twist()
+        now = self.get_clock().now()
+        fresh = self.pose_time is not None and (now - self.pose_time).nanoseconds * 1e-9 <= self.p["pose_timeout"]
+        if self.view is None or not fresh:
+            self.get_logger().warn("no fresh pose or no taught path: stopping", throttle_duration_sec=2.0)
+        else:
+            v, w = self.mpc.act(self.view)
+            cmd.linear.x, cmd.angular.z = float(v), float(w)
+            self.view.cmd_hist = (self.view.cmd_hist + [np.array([v, w])])[-10:]
+        self.pub.publish(cmd)
+
+
+def main() -> int:
+    return run_node(MPCNode)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
