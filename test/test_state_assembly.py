@@ -1,0 +1,128 @@
+"""The state assembler samples live inputs and equals build_state on the same histories."""
+
+import numpy as np
+import pytest
+
+from ratatouille.paths import circle_path, straight_path
+from ratatouille.state import build_state
+from ratatouille.state_assembly import AssemblerConfig, StateAssembler
+
+DT = 0.25
+
+
+def _scenario(seed, ticks=16):
+    """Per tick: pose, command, tracks {id: xy}; ids appear, disappear and come back."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(ticks):
+        t = k * DT
+        pose = np.array([0.8 * t, 0.05 * np.sin(t), 0.02 * t]) + rng.normal(0, 0.01, 3)
+        cmd = rng.uniform([0, -1], [1, 1])
+        tracks = {1: np.array([3.0 - 0.5 * t, 1.0]), 4: np.array([5.0, -2.0 + 0.3 * t])}
+        if 5 <= k < 8:
+            del tracks[4]                        # id 4 missing for three ticks: it ends
+        if k >= 3:
+            tracks[7] = np.array([1.0 + 0.1 * k, -1.0]) + rng.normal(0, 0.02, 2)
+        out.append((t, pose, cmd, tracks))
+    return out
+
+
+@pytest.mark.parametrize("path", [straight_path(20.0), circle_path(8.0)], ids=["straight", "circle"])
+def test_assembler_equals_build_state_on_the_same_sampled_inputs(path):
+    cfg = AssemblerConfig()
+    asm = StateAssembler(cfg)
+    asm.set_path(path)
+    poses, cmds, hist, s_hint = [], [], {}, None
+    for t, pose, cmd, tracks in _scenario(0):
+        # Inputs arrive between ticks (stamped slightly before the tick).
+        asm.update_pose(t - 0.03, pose)
+        asm.update_command(t - 0.07, *cmd)
+        asm.update_tracks(t - 0.05, tracks)
+        got = asm.assemble(t)
+        assert got.ok, got.reason
+        # The same histories by hand: the pose and command in force, tracks that end when missing.
+        poses.append(pose)
+        cmds.append(cmd)
+        hist = {i: hist.get(i, []) + [xy] for i, xy in tracks.items()}
+        want, s_hint = build_state(np.array(poses[-10:]), [np.array(hist[i][-10:]) for i in sorted(hist)],
+                                   path, np.array(cmds[-10:]), cfg.state, s_hint=s_hint)
+        for f in ("path", "robot_history", "command_history", "humans", "human_len"):
+            np.testing.assert_array_equal(getattr(got.state, f), getattr(want, f), err_msg=f)
+        assert (got.state.robot_len, got.state.command_len) == (want.robot_len, want.command_len)
+        assert got.s == s_hint
+    # Id 4 ended at tick 5 and restarted at tick 8: 8 samples since; id 1 is capped at 10.
+    assert list(got.inputs.human_tracks) == [1, 4, 7]
+    assert [len(h) for h in got.inputs.human_tracks.values()] == [10, 8, 10]
+    got.state.validate(cfg.state)
+
+
+def test_missing_and_stale_inputs_give_no_state_with_a_reason():
+    asm = StateAssembler()
+    assert asm.assemble(0.0).reason == "no robot pose received yet"
+    asm.update_pose(0.0, [0.0, 0.0, 0.0])
+    asm.update_tracks(0.0, {})
+    r = asm.assemble(0.25)
+    assert r.state is None and r.reason == "no taught path received yet"
+    asm.set_path(straight_path())
+    assert asm.assemble(0.5).ok
+    # Pose older than 0.5 s: no state, and the histories restart.
+    r = asm.assemble(0.75)
+    assert r.state is None and "robot pose is stale" in r.reason
+    asm.update_pose(1.0, [0.2, 0.0, 0.0])
+    asm.update_tracks(1.0, {})
+    r = asm.assemble(1.0)
+    assert r.ok and r.state.robot_len == 1
+    # Tracks stale: no state (the tracker is down, so humans would be missing silently).
+    asm.update_pose(1.25, [0.4, 0.0, 0.0])
+    r = asm.assemble(1.75)
+    assert r.state is None and "tracks are stale" in r.reason
+    # ... unless tracks are optional: then the humans are just absent.
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path())
+    asm.update_pose(0.0, [0.0, 0.0, 0.0])
+    r = asm.assemble(0.0)
+    assert r.ok and r.state.num_humans == 0
+
+
+def test_command_in_force_times_out_to_zero_and_none_before_the_first():
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path())
+    for k in range(3):
+        asm.update_pose(k * DT, [0.1 * k, 0.0, 0.0])
+        assert asm.assemble(k * DT).state.command_len == 0
+    asm.update_command(0.5, 0.7, 0.1)
+    cmds = []
+    for k in range(3, 8):
+        asm.update_pose(k * DT, [0.1 * k, 0.0, 0.0])
+        cmds.append(asm.assemble(k * DT).inputs.commands[-1].tolist())
+    # In force at 0.75 and 1.0 (<= 0.5 s old), then the platform has stopped: zero.
+    np.testing.assert_allclose(cmds, [[0.7, 0.1], [0.7, 0.1], [0, 0], [0, 0], [0, 0]])
+
+
+def test_stalls_and_backward_time_clear_the_histories():
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path())
+    for k in range(4):
+        asm.update_pose(k * DT, [0.1 * k, 0.0, 0.0])
+        r = asm.assemble(k * DT)
+    assert r.state.robot_len == 4
+    asm.update_pose(1.5, [0.5, 0.0, 0.0])
+    assert asm.assemble(1.5).state.robot_len == 1        # 0.75 s stall > 1.5 dt
+    asm.update_pose(1.75, [0.6, 0.0, 0.0])
+    assert asm.assemble(1.75).state.robot_len == 2
+    asm.update_pose(0.0, [0.0, 0.0, 0.0])
+    r = asm.assemble(0.0)                                 # simulator reset
+    assert r.state.robot_len == 1 and r.inputs.s_hint is None
+
+
+def test_bad_values_are_rejected_at_the_door():
+    asm = StateAssembler()
+    with pytest.raises(ValueError, match="pose"):
+        asm.update_pose(0.0, [np.nan, 0.0, 0.0])
+    with pytest.raises(ValueError, match="command"):
+        asm.update_command(0.0, np.inf, 0.0)
+    assert asm.update_tracks(0.0, {1: [0.0, np.nan], 2: [1.0, 1.0]}) == [1]
+    asm.update_pose(0.0, [0.0, 0.0, 0.0])
+    asm.set_path(straight_path())
+    r = asm.assemble(0.0)
+    assert r.ok and list(r.inputs.human_tracks) == [2]
