@@ -1,0 +1,81 @@
+"""The launcher: stack files, loud stop when a node dies, clean Ctrl-C."""
+
+import io
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from ratatouille.launch import Launcher, load_stack, parse_overrides, stack_env
+from ros_harness import ROOT, unique_domain
+
+STACK = """
+name: two-nodes
+use_sim_time: false
+nodes:
+  mpc:
+    module: ratatouille_nodes.mpc
+    params: params/mpc.yaml
+  bridge:
+    module: ratatouille_nodes.sim_bridge
+    params: params/sim_bridge.yaml
+    ends_stack: true
+    set: {scenario: straight_s1_d0, ready_timeout: 600.0}
+"""
+
+
+def test_stack_file_errors_name_the_problem(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("nodes: {x: {params: a.yaml}}")
+    with pytest.raises(ValueError, match="node 'x' has no 'module'"):
+        load_stack(bad)
+    good = tmp_path / "good.yaml"
+    good.write_text(STACK)
+    with pytest.raises(ValueError, match="override for unknown node 'nope'"):
+        load_stack(good, {"nope": {"a": 1}})
+    stack = load_stack(good, parse_overrides(["mpc.rate_hz=5.0", "bridge.scenario=circle_cw_s1_d0"]))
+    cmd = stack.nodes[0].command()
+    assert "rate_hz:=5.0" in cmd and "__node:=mpc" in cmd and "use_sim_time:=false" in cmd
+    assert "scenario:=circle_cw_s1_d0" in stack.nodes[1].command()
+    with pytest.raises(ValueError, match="NODE.PARAM=VALUE"):
+        parse_overrides(["justakey"])
+
+
+def test_a_node_dying_stops_the_whole_stack_loudly(tmp_path):
+    stack_file = tmp_path / "s.yaml"
+    stack_file.write_text(STACK)
+    echo = io.StringIO()
+    launcher = Launcher(load_stack(stack_file), stack_env(unique_domain()), log_dir=tmp_path / "logs", echo=echo)
+    launcher.start()
+    try:
+        time.sleep(4.0)  # let both come up
+        assert all(p.poll() is None for p in launcher.procs.values()), echo.getvalue()[-2000:]
+        launcher.procs["mpc"].kill()
+        rc = launcher.wait(timeout=30)
+    finally:
+        launcher.stop()
+    assert rc == 1
+    assert "node 'mpc' exited with code -9: stopping the whole stack" in launcher.message
+    assert all(p.poll() is not None for p in launcher.procs.values())   # the bridge was stopped too
+    assert "[bridge]" in echo.getvalue()  # output is prefixed per node
+
+
+def test_ctrl_c_stops_every_node(tmp_path):
+    stack_file = tmp_path / "s.yaml"
+    stack_file.write_text(STACK)
+    marker = f"/vtr/command_{tmp_path.name}"     # a unique argument to find the node processes by
+    env = stack_env(unique_domain())
+    proc = subprocess.Popen([sys.executable, "-m", "ratatouille.cli", "launch", str(stack_file),
+                             "--set", f"mpc.command_topic={marker}"], env=env, cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(5.0)
+    running = subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
+    assert running, "the mpc node did not start"
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=30)
+    assert proc.returncode == 130, out[-2000:]
+    assert "Ctrl-C: stopping every node" in out
+    left = subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
+    assert left == [], "a node outlived the launcher"
