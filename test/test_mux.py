@@ -162,7 +162,7 @@ def test_nan_and_inf_inputs_are_dropped_and_reported():
     assert not mux.autonomous(0.1, float("inf"), now=0.3)
     out = mux.output(0.4)
     assert (out.v, out.omega, out.active_source) == (0.3, 0.1, "autonomous")  # the last good one
-    assert any("non-finite" in e for e in out.events)
+    assert any("non-finite" in e for e in out.events) and "non-finite" in mux.last_event
     assert mux.output(0.55).active_source == "none"   # NaN did not refresh the source
     assert not mux.joy([float("nan"), 1.0], [0, 0, 0, 0, 1], now=0.6)
     assert not mux.joy(["x"], [1], now=0.6)

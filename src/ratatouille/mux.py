@@ -215,6 +215,8 @@ class OverrideMux:
         self._estop_received: float | None = None
         self._last_now: float | None = None
         self._events: list[str] = []
+        #: The latest event text (why the last input was dropped), for the caller's log.
+        self.last_event = ""
 
     # ------------------------------------------------------------------ time
     def _advance(self, now: float) -> bool:
@@ -240,6 +242,7 @@ class OverrideMux:
         return True
 
     def _event(self, text: str) -> None:
+        self.last_event = text
         # Bounded, so a flood of garbage between outputs cannot grow memory.
         if len(self._events) < 32:
             self._events.append(text)

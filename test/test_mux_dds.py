@@ -1,0 +1,312 @@
+"""override_mux and fake_jackal as real processes over DDS (LOCALHOST, unique domains).
+
+Three independent set-ups start together (start-up dominates the runtime):
+
+* ``mux``: override_mux from params/override_mux.yaml (one override on the command line),
+  driven by a probe that plays joystick, autonomous source (TwistStamped) and e-stop;
+* ``jackal``: fake_jackal alone, commanded directly;
+* ``chain``: the collection configuration, unstamped ``/vtr/command`` -> override_mux
+  (Twist out) -> fake_jackal (Twist in) -> ``platform/odom``.
+
+Assertions are on behaviour (which source, zero, finite, within limits), with generous
+waits, so a busy machine makes the test slower, not flaky.
+"""
+
+from __future__ import annotations
+
+import math
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from ros_harness import NodeProcess, Probe, ROOT, unique_domain
+
+from geometry_msgs.msg import Twist, TwistStamped  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
+from sensor_msgs.msg import Joy  # noqa: E402
+from std_msgs.msg import Bool  # noqa: E402
+
+from ratatouille_msgs.msg import MuxStatus  # noqa: E402
+from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS  # noqa: E402
+
+V_MAX, OMEGA_MAX = 1.0, 1.0
+SCALE_LINEAR = 0.4     # overridden on the command line over the YAML's 0.5
+START_TIMEOUT = 40.0   # processes start together on a busy 2-core machine
+
+
+class Setup:
+    def __init__(self, domain, procs, probe):
+        self.domain, self.procs, self.probe = domain, procs, probe
+
+    def logs(self) -> str:
+        return "\n".join(f"--- {p.module} ---\n{p.log()[-3000:]}" for p in self.procs)
+
+
+@pytest.fixture(scope="module")
+def setups(tmp_path_factory):
+    log_dir = tmp_path_factory.mktemp("mux_dds")
+    started: list[NodeProcess] = []
+    probes: list[Probe] = []
+    try:
+        dm, dj, dc = unique_domain(), unique_domain(), unique_domain()
+        (log_dir / "mux").mkdir(), (log_dir / "jackal").mkdir(), (log_dir / "chain").mkdir()
+        mux = NodeProcess("override_mux", dm, log_dir / "mux", params_file=ROOT / "params/override_mux.yaml",
+                          params={"scale_linear.x": SCALE_LINEAR})
+        started.append(mux)
+        jackal = NodeProcess("fake_jackal", dj, log_dir / "jackal", params_file=ROOT / "params/fake_jackal.yaml")
+        started.append(jackal)
+        chain = [NodeProcess("override_mux", dc, log_dir / "chain", params_file=ROOT / "params/override_mux.yaml",
+                             params={"autonomous_topic": "/vtr/command", "autonomous_stamped": False,
+                                     "use_stamped": False}),
+                 NodeProcess("fake_jackal", dc, log_dir / "chain", params={"use_stamped": False})]
+        started += chain
+        out = {}
+        for name, domain, procs in (("mux", dm, [mux]), ("jackal", dj, [jackal]), ("chain", dc, chain)):
+            probe = Probe(domain, name=f"probe_{name}")
+            probes.append(probe)
+            out[name] = Setup(domain, procs, probe)
+        yield out
+    finally:
+        for p in probes:
+            p.close()
+        for proc in started:  # Ctrl-C them all first so they shut down in parallel
+            if proc.alive():
+                proc.proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + 10.0
+        for proc in started:
+            try:  # wait here: a second SIGINT from stop() would interrupt a clean teardown
+                proc.proc.wait(max(deadline - time.monotonic(), 0.1))
+            except subprocess.TimeoutExpired:
+                pass
+        codes = {f"{proc.module}@{proc.log_path.parent.name}": proc.stop() for proc in started}
+        # A clean Ctrl-C exits 0: anything else is a crash in shutdown.
+        assert all(c == 0 for c in codes.values()), codes
+
+
+# ---------------------------------------------------------------------------- helpers
+def joy(lin=0.0, ang=0.0, deadman=True) -> Joy:
+    m = Joy()
+    m.axes = [float(ang), float(lin), 0.0, 0.0, 0.0, 0.0]
+    m.buttons = [0, 0, 0, 0, int(deadman), 0, 0, 0]
+    return m
+
+
+def stamped(probe: Probe, v: float, w: float) -> TwistStamped:
+    m = TwistStamped()
+    m.header.stamp = probe.node.get_clock().now().to_msg()
+    m.header.frame_id = "base_link"
+    m.twist.linear.x, m.twist.angular.z = float(v), float(w)
+    return m
+
+
+class MuxDriver:
+    """Probe publishers and listeners for the ``mux`` set-up."""
+
+    def __init__(self, s: Setup):
+        self.s, p = s, s.probe
+        if not hasattr(p, "_mux_pubs"):
+            n = p.node
+            p._mux_pubs = (n.create_publisher(Joy, "joy", RELIABLE_QOS),
+                           n.create_publisher(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS),
+                           n.create_publisher(Bool, "/ratatouille/estop", LATCHED_QOS))
+            p.listen(MuxStatus, "/ratatouille/mux/status", RELIABLE_QOS)
+            p.listen(TwistStamped, "platform/cmd_vel", RELIABLE_QOS)
+        self.joy_pub, self.auto_pub, self.estop_pub = p._mux_pubs
+        self.status = p.received["/ratatouille/mux/status"]
+        self.cmds = p.received["platform/cmd_vel"]
+
+    def wait_started(self):
+        ok = self.s.probe.spin_until(lambda: len(self.status) > 0, START_TIMEOUT)
+        assert ok, f"no mux status within {START_TIMEOUT} s\n{self.s.logs()}"
+
+    def drive(self, seconds, joy_msg=None, auto=None, period=0.05):
+        """Publish the given inputs every ``period`` for ``seconds`` while spinning."""
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            if joy_msg is not None:
+                self.joy_pub.publish(joy_msg)
+            if auto is not None:
+                self.auto_pub.publish(stamped(self.s.probe, *auto))
+            self.s.probe.spin_for(period)
+
+    def wait_status(self, pred, timeout=10.0, **inputs):
+        """Keep publishing ``inputs`` until a status received after now satisfies ``pred``."""
+        start = len(self.status)
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if any(pred(m) for m in self.status[start:]):
+                return True
+            self.drive(0.05, **inputs)
+        return False
+
+    def settle_silent(self):
+        assert self.wait_status(lambda m: m.active_source == "none" and not m.estop), self.s.logs()
+
+
+def assert_sane(cmds, limits=(0.0, V_MAX, OMEGA_MAX)):
+    vmin, vmax, wmax = limits
+    for c in cmds:
+        t = c.twist if hasattr(c, "twist") else c
+        v, w = t.linear.x, t.angular.z
+        assert math.isfinite(v) and math.isfinite(w), (v, w)
+        assert vmin <= v <= vmax and -wmax <= w <= wmax, (v, w)
+        assert t.linear.y == t.linear.z == t.angular.x == t.angular.y == 0.0
+
+
+# ---------------------------------------------------------------------------- mux
+def test_mux_zero_when_all_sources_silent(setups):
+    d = MuxDriver(setups["mux"])
+    d.wait_started()
+    d.settle_silent()
+    d.drive(0.5)
+    recent = d.status[-5:]
+    assert all(m.active_source == "none" and m.command.linear.x == 0.0 and m.command.angular.z == 0.0
+               for m in recent), [m.reason for m in recent]
+    assert "silent" in recent[-1].reason or "stale" in recent[-1].reason
+    assert d.s.probe.spin_until(lambda: len(d.cmds) > 0, 5.0)
+    assert d.cmds[-1].header.frame_id == "base_link" and d.cmds[-1].twist.linear.x == 0.0
+
+
+def test_mux_joystick_wins_while_deadman_held_then_autonomous_returns(setups):
+    d = MuxDriver(setups["mux"])
+    d.wait_started()
+    d.settle_silent()
+    both = dict(joy_msg=joy(lin=1.0, ang=-0.5), auto=(0.8, 0.2))
+    assert d.wait_status(lambda m: m.active_source == "joystick", **both), d.s.logs()
+    start = len(d.status)
+    d.drive(1.0, **both)
+    held = d.status[start:]
+    assert len(held) >= 5
+    for m in held:
+        # The autonomous source may only appear if the joystick stream really timed out.
+        assert m.active_source == "joystick" or "joystick stale" in m.reason, m.reason
+    drove = [m for m in held if m.active_source == "joystick"]
+    assert len(drove) >= 0.8 * len(held)
+    for m in drove:
+        assert m.expert_override and not m.estop
+        assert m.command.linear.x == pytest.approx(SCALE_LINEAR) and m.command.angular.z == pytest.approx(-0.5)
+    # Release the deadman (the driver keeps publishing): the autonomous source returns.
+    released = dict(joy_msg=joy(lin=1.0, deadman=False), auto=(0.8, 0.2))
+    assert d.wait_status(lambda m: m.active_source == "autonomous", timeout=5.0, **released), d.s.logs()
+    m = d.status[-1]
+    assert not m.expert_override and m.command.linear.x == pytest.approx(0.8)
+    assert m.command.angular.z == pytest.approx(0.2)
+    # Silence: zero within the timeout, not the last command forever.
+    d.settle_silent()
+    assert d.status[-1].command.linear.x == 0.0
+
+
+def test_mux_estop_lock_holds(setups):
+    d = MuxDriver(setups["mux"])
+    d.wait_started()
+    d.settle_silent()
+    try:
+        d.estop_pub.publish(Bool(data=True))
+        assert d.wait_status(lambda m: m.estop), d.s.logs()
+        start_s, start_c = len(d.status), len(d.cmds)
+        d.drive(1.0, joy_msg=joy(lin=1.0, ang=1.0), auto=(1.0, 1.0))
+        locked = d.status[start_s:]
+        assert len(locked) >= 5
+        for m in locked:
+            assert m.estop and m.active_source == "none" and not m.expert_override, m.reason
+            assert m.command.linear.x == 0.0 and m.command.angular.z == 0.0
+        assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in d.cmds[start_c:])
+    finally:
+        d.estop_pub.publish(Bool(data=False))
+    assert d.wait_status(lambda m: not m.estop and m.active_source == "autonomous", auto=(0.5, 0.0)), d.s.logs()
+    d.settle_silent()
+
+
+def test_mux_garbage_never_nan_over_limit_or_stale(setups):
+    d = MuxDriver(setups["mux"])
+    d.wait_started()
+    d.settle_silent()
+    rng = np.random.default_rng(42)
+    bad = [math.nan, math.inf, -math.inf, 1e308, -1e308, 1e6]
+    start = len(d.cmds)
+
+    def value():
+        return float(rng.choice(bad)) if rng.random() < 0.5 else float(rng.uniform(-5, 5))
+
+    end = time.monotonic() + 2.5
+    while time.monotonic() < end:
+        for _ in range(int(rng.integers(0, 8))):  # bursts
+            r = rng.random()
+            if r < 0.5:
+                m = Joy()
+                m.axes = [value() for _ in range(int(rng.integers(0, 5)))]
+                m.buttons = [int(rng.integers(0, 2)) for _ in range(int(rng.integers(0, 7)))]
+                d.joy_pub.publish(m)
+            else:
+                d.auto_pub.publish(stamped(d.s.probe, value(), value()))
+        # Occasional silences longer than the timeouts.
+        d.s.probe.spin_for(0.6 if rng.random() < 0.1 else 0.02)
+    d.s.probe.spin_for(1.2)  # silence: everything goes stale
+    got = d.cmds[start:]
+    assert len(got) >= 20
+    assert_sane(got)
+    assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in d.cmds[-5:]), "stale command"
+    assert d.status[-1].active_source == "none"
+    assert d.s.procs[0].alive(), d.s.logs()
+    assert "dropped" in d.s.procs[0].log()   # garbage is reported, not silently eaten
+
+
+# ---------------------------------------------------------------------------- fake Jackal
+def test_fake_jackal_moves_as_commanded_and_stops_after_timeout(setups):
+    s = setups["jackal"]
+    p = s.probe
+    pub = p.node.create_publisher(TwistStamped, "platform/cmd_vel", RELIABLE_QOS)
+    odom = p.listen(Odometry, "platform/odom", SENSOR_QOS)
+    assert p.spin_until(lambda: len(odom) > 0 and pub.get_subscription_count() > 0, START_TIMEOUT), s.logs()
+    assert odom[-1].header.frame_id == "odom" and odom[-1].child_frame_id == "base_link"
+    x0 = odom[-1].pose.pose.position.x
+    # Command 0.5 m/s straight, with some NaN garbage mixed in (ignored).
+    end = time.monotonic() + 1.0
+    while time.monotonic() < end:
+        pub.publish(stamped(p, 0.5, 0.0))
+        pub.publish(stamped(p, math.nan, 0.0))
+        p.spin_for(0.05)
+    last_send = p.node.get_clock().now().nanoseconds * 1e-9
+    pub.publish(stamped(p, 0.5, 0.0))
+    moving = [m for m in odom if m.twist.twist.linear.x > 0.0]
+    assert moving and max(m.twist.twist.linear.x for m in moving) == pytest.approx(0.5), s.logs()
+    # Stop commanding: the platform keeps the command for its 0.5 s timeout, then stops.
+    n0 = len(odom)
+    assert p.spin_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 10.0), s.logs()
+    first_stop = next(m for m in odom[n0:] if m.twist.twist.linear.x == 0.0)
+    stop_t = first_stop.header.stamp.sec + 1e-9 * first_stop.header.stamp.nanosec
+    assert stop_t - last_send >= 0.45, "stopped before the command timeout"
+    assert stop_t - last_send <= 5.0, "did not stop after the command timeout"
+    p.spin_for(0.3)
+    xs = [m.pose.pose.position.x for m in odom[-5:]]
+    assert max(xs) == min(xs), "still moving after the stop"
+    assert 0.3 <= xs[-1] - x0 <= 1.5 and abs(odom[-1].pose.pose.position.y) < 1e-9
+    assert all(np.isfinite(m.pose.pose.position.x) for m in odom)
+
+
+def test_unstamped_chain_vtr_command_to_odometry(setups):
+    s = setups["chain"]
+    p = s.probe
+    pub = p.node.create_publisher(Twist, "/vtr/command", RELIABLE_QOS)
+    odom = p.listen(Odometry, "platform/odom", SENSOR_QOS)
+    cmds = p.listen(Twist, "platform/cmd_vel", RELIABLE_QOS)
+    status = p.listen(MuxStatus, "/ratatouille/mux/status", RELIABLE_QOS)
+    ready = p.spin_until(lambda: odom and status and pub.get_subscription_count() > 0, START_TIMEOUT)
+    assert ready, s.logs()
+    cmd = Twist()
+    cmd.linear.x, cmd.angular.z = 0.6, 0.3
+    end = time.monotonic() + 15.0
+    while time.monotonic() < end and not (odom and odom[-1].twist.twist.linear.x == pytest.approx(0.6)):
+        pub.publish(cmd)
+        p.spin_for(0.05)
+    assert odom[-1].twist.twist.linear.x == pytest.approx(0.6), s.logs()
+    assert odom[-1].twist.twist.angular.z == pytest.approx(0.3)
+    assert any(m.active_source == "autonomous" for m in status)
+    assert_sane(cmds)
+    # The collection source stops: the mux sends zeros and the robot stops.
+    n0 = len(odom)
+    assert p.spin_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 10.0), s.logs()
+    assert status[-1].active_source == "none"
