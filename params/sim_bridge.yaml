@@ -16,3 +16,4 @@
     sensor_offset: [0.0, 0.0, 0.0]   # os_sensor in base_link: x, y, yaw
     detection_range: 30.0
     publish_detections: true
+    wait_for_policy: false      # also wait for the policy's first action chunk (policy stacks)

@@ -7,7 +7,8 @@ pose, the taught path, ground-truth humans and ground-truth person detections in
 the sensor frame. Phases:
 
 1. warm-up: the clock runs, the world waits at its start until the stack drives
-   (the mux reports an active source other than "none"), or ``ready_timeout``;
+   (the mux reports an active source other than "none" and, with
+   ``wait_for_policy``, the policy has published an action chunk), or ``ready_timeout``;
 2. episode: every ``dt`` of sim time the world steps with the odometry motion;
 3. done: the result (outcome, time, distance, reward, ...) goes to
    ``/ratatouille/sim/episode`` (latched JSON) and ``result_file``, then the node
@@ -27,7 +28,8 @@ import rclpy
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
-from ratatouille_msgs.msg import MuxStatus, PersonDetection, PersonDetectionArray, TrackedHuman, TrackedHumanArray
+from ratatouille_msgs.msg import (ActionChunk, MuxStatus, PersonDetection, PersonDetectionArray,
+                                  TrackedHuman, TrackedHumanArray)
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
@@ -49,7 +51,8 @@ class SimBridge(Node):
         p = declare(self, scenarios="suite27", scenario="", seed=-1, real_time_factor=1.0,
                     clock_period=0.01, pose_rate_hz=20.0, detection_rate_hz=10.0, ready_timeout=60.0,
                     result_file="", world_frame="world", robot_frame="base_link", sensor_frame="os_sensor",
-                    sensor_offset=[0.0, 0.0, 0.0], detection_range=30.0, publish_detections=True)
+                    sensor_offset=[0.0, 0.0, 0.0], detection_range=30.0, publish_detections=True,
+                    wait_for_policy=False)
         self.p = p
         scenarios = load_scenarios(p["scenarios"])
         chosen = [sc for sc in scenarios if sc.name == p["scenario"]] if p["scenario"] else scenarios[:1]
@@ -70,6 +73,11 @@ class SimBridge(Node):
         self.result_pub = self.create_publisher(String, "/ratatouille/sim/episode", LATCHED_QOS)
         self.create_subscription(Odometry, "platform/odom", self._on_odom, SENSOR_QOS)
         self.create_subscription(MuxStatus, "/ratatouille/mux/status", self._on_status, RELIABLE_QOS)
+        # With a policy in the loop, "driving" means it has acted on a state (published an
+        # action chunk), not merely that its watchdog publishes zeros.
+        self.have_policy = not p["wait_for_policy"]
+        if p["wait_for_policy"]:
+            self.create_subscription(ActionChunk, "/ratatouille/policy/action_chunk", self._on_chunk, RELIABLE_QOS)
 
         self.odom_pose: np.ndarray | None = None
         self.ready = False
@@ -89,6 +97,9 @@ class SimBridge(Node):
             self.get_logger().error("non-finite fake Jackal odometry ignored", throttle_duration_sec=1.0)
             return
         self.odom_pose = pose
+
+    def _on_chunk(self, msg: ActionChunk) -> None:
+        self.have_policy = True
 
     def _on_status(self, msg: MuxStatus) -> None:
         if msg.active_source not in ("", "none"):
@@ -117,12 +128,13 @@ class SimBridge(Node):
             self._publish_humans()
 
     def _warm_up(self) -> None:
-        if self.ready and self.odom_pose is not None:
+        if self.ready and self.have_policy and self.odom_pose is not None:
             self.start_tick = self.tick
             self.episode.start(self.odom_pose)
             self.get_logger().info(f"stack ready at t={self.now_s:.2f} s: episode starts")
         elif time.monotonic() - self.wall_start > self.p["ready_timeout"]:
-            missing = "fake Jackal odometry" if self.odom_pose is None else "an active mux source"
+            missing = ("fake Jackal odometry" if self.odom_pose is None else "an active mux source"
+                       if not self.ready else "action chunk from the policy")
             self.get_logger().error(f"stack not ready after {self.p['ready_timeout']:.0f} s (no {missing})")
             self._finish(outcome="stack_not_ready")
 

@@ -8,6 +8,7 @@ nodes:
     params: params/sim_bridge.yaml
     use_sim_time: false         # it owns /clock
     ends_stack: true
+    set: {wait_for_policy: true}
   fake_jackal:
     module: ratatouille_nodes.fake_jackal
     params: params/fake_jackal.yaml
