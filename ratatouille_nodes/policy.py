@@ -75,15 +75,24 @@ class PolicyNode(Node):
         msg.twist.linear.x, msg.twist.angular.z = float(v), float(omega)
         self.cmd_pub.publish(msg)
 
-    def _stop(self, why: str) -> None:
-        """Publish zero, forget the plan, and say why (rate-limited)."""
+    def _stop(self, kind: str, why: str) -> None:
+        """Publish zero, forget the plan, and say why (rate-limited per kind of cause)."""
         self._publish(0.0, 0.0)
         self.executor_.reset()
         self.last_good_stamp = None
         if not self.stopped:
             self.get_logger().warn(f"stopping the robot: {why}")
         self.stopped = True
-        self.get_logger().warn(f"zero command: {why}", throttle_duration_sec=2.0)
+        # One logging call site per cause, so one cause's throttle never hides another.
+        log = self.get_logger()
+        if kind == "timeout":
+            log.warn(f"zero command: {why}", throttle_duration_sec=2.0)
+        elif kind == "stale":
+            log.warn(f"zero command: {why}", throttle_duration_sec=2.0)
+        elif kind == "malformed":
+            log.error(f"zero command: {why}", throttle_duration_sec=2.0)
+        else:
+            log.error(f"zero command: {why}", throttle_duration_sec=2.0)
 
     # ------------------------------------------------------------------ callbacks
     def _on_state(self, msg: PolicyStateMsg) -> None:
@@ -95,14 +104,13 @@ class PolicyNode(Node):
         stamp = stamp_seconds(msg.header.stamp)
         age = self._now() - stamp
         if age > self.p["state_timeout"]:
-            self._stop(f"state is stale ({age:.2f} s old > {self.p['state_timeout']} s)")
+            self._stop("stale", f"state is stale ({age:.2f} s old > {self.p['state_timeout']} s)")
             return
         try:
             state = policy_state_from_msg(msg)
             state.validate(self.policy.config.state)
         except ValueError as exc:
-            self.get_logger().error(f"malformed state: {exc}", throttle_duration_sec=2.0)
-            self._stop("malformed state")
+            self._stop("malformed", f"malformed state: {exc}")
             return
         with torch.inference_mode():
             out = self.policy(collate_states([state]))
@@ -110,8 +118,7 @@ class PolicyNode(Node):
             sel = int(np.argmax(out.logits[0].cpu().numpy()))
             chunk = out.chunks[0, sel].cpu().numpy().astype(np.float64)
         if not (np.all(np.isfinite(chunk)) and np.all(np.isfinite(probs))):
-            self.get_logger().error("model output contains NaN or inf", throttle_duration_sec=2.0)
-            self._stop("NaN model output")
+            self._stop("nan", "model output contains NaN or inf")
             return
         v, omega = self.executor_.step(chunk, stamp=stamp)
         c = self.policy.config
@@ -140,11 +147,11 @@ class PolicyNode(Node):
         if self.last_good_stamp is None:
             if self.stopped:
                 self._publish(0.0, 0.0)
-                self.get_logger().warn("no fresh state yet: zero command", throttle_duration_sec=5.0)
+                self.get_logger().warn("waiting for a fresh state: zero command", throttle_duration_sec=5.0)
             return
         age = self._now() - self.last_good_stamp
         if age > self.p["state_timeout"]:
-            self._stop(f"no fresh state for {age:.2f} s (> {self.p['state_timeout']} s)")
+            self._stop("timeout", f"no fresh state for {age:.2f} s (> {self.p['state_timeout']} s)")
 
 
 def main() -> int:

@@ -1,0 +1,268 @@
+"""state and policy nodes as real processes over DDS (LOCALHOST, unique domains).
+
+Three set-ups start together (start-up dominates the runtime):
+
+* ``state``: the state node from params/state.yaml, fed by a probe in lock step with its own
+  ticks: after each published state the probe sends the next input set (tracks, command, pose),
+  well before the next tick, so every tick samples a known input set. The published states
+  must equal ``build_state`` on those inputs exactly.
+* ``policy``: the policy node with a freshly initialised checkpoint; its command must be the
+  model's first action for a fresh state, and zero when states stop, are stale or malformed.
+* ``bad``: the policy node with a checkpoint whose weights have the wrong shape: it stays up,
+  publishes only zeros and logs the reason.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+import torch
+
+from ros_harness import NodeProcess, Probe, ROOT, unique_domain
+
+from geometry_msgs.msg import PoseStamped, TwistStamped  # noqa: E402
+from nav_msgs.msg import Odometry, Path as PathMsg  # noqa: E402
+
+from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, TrackedHuman, TrackedHumanArray  # noqa: E402
+from ratatouille.paths import straight_path  # noqa: E402
+from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy, save_policy  # noqa: E402
+from ratatouille.policy.checkpoint import policy_payload  # noqa: E402
+from ratatouille.state import StateConfig, build_state  # noqa: E402
+from ratatouille_nodes.common import (LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, policy_state_from_msg,  # noqa: E402
+                                      policy_state_to_msg, polyline_of_path, pose_of_odometry, set_yaw)
+
+START_TIMEOUT = 40.0   # three processes start together on a busy 2-core machine
+
+
+@pytest.fixture(scope="module")
+def setups(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("nodes_dds")
+    good, bad = tmp / "policy.pt", tmp / "wrong_shape.pt"
+    policy = RatatouillePolicy(PolicyConfig(), torch.Generator().manual_seed(0))
+    save_policy(good, policy)
+    payload = policy_payload(policy)
+    name = next(iter(payload["state_dict"]))
+    payload["state_dict"][name] = torch.zeros(3, 7)
+    torch.save(payload, bad)
+    procs, probes = {}, {}
+    try:
+        for key in ("state", "policy", "bad"):
+            (tmp / key).mkdir()
+        ds, dp, db = unique_domain(), unique_domain(), unique_domain()
+        procs["state"] = NodeProcess("state", ds, tmp / "state", params_file=ROOT / "params/state.yaml")
+        procs["policy"] = NodeProcess("policy", dp, tmp / "policy", params_file=ROOT / "params/policy.yaml",
+                                      params={"checkpoint": str(good)})
+        procs["bad"] = NodeProcess("policy", db, tmp / "bad", params_file=ROOT / "params/policy.yaml",
+                                   params={"checkpoint": str(bad)})
+        for key, domain in (("state", ds), ("policy", dp), ("bad", db)):
+            probes[key] = Probe(domain, name=f"probe_{key}")
+        yield {"procs": procs, "probes": probes, "good": good, "bad_tensor": name}
+    finally:
+        for p in probes.values():
+            p.close()
+        for p in procs.values():
+            p.stop()
+
+
+def _wait_matched(probe: Probe, pubs, proc: NodeProcess) -> None:
+    ok = probe.spin_until(lambda: all(p.get_subscription_count() > 0 for p in pubs) or not proc.alive(),
+                          START_TIMEOUT)
+    assert ok and proc.alive(), proc.log()[-3000:]
+
+
+# ---------------------------------------------------------------------------- state node
+def _inputs(k: int, probe: Probe):
+    """Input set k: odometry, tracks {id: xy}, command (v, omega)."""
+    t = 0.25 * k
+    odom = Odometry()
+    odom.header.stamp = probe.node.get_clock().now().to_msg()
+    odom.header.frame_id, odom.child_frame_id = "world", "base_link"
+    odom.pose.pose.position.x, odom.pose.pose.position.y = 0.3 + 0.8 * t, 0.1 * np.sin(t)
+    set_yaw(odom.pose.pose.orientation, 0.05 * t - 0.02)
+    tracks = {3: (4.0 - 0.6 * t, 0.5), 8: (2.0 + 0.2 * t, -1.5 + 0.1 * t)}
+    if 4 <= k < 6:
+        del tracks[8]                     # id 8 vanishes for two ticks: its history ends
+    if k >= 2:
+        tracks[11] = (6.0, 1.0 - 0.05 * k)
+    cmd = (0.4 + 0.03 * k, 0.3 * np.cos(k))
+    return odom, tracks, cmd
+
+
+def test_state_node_state_equals_the_core_library(setups):
+    proc, probe = setups["procs"]["state"], setups["probes"]["state"]
+    n = probe.node
+    path_pub = n.create_publisher(PathMsg, "/vtr/loc_path", LATCHED_QOS)
+    odom_pub = n.create_publisher(Odometry, "/vtr/odometry", SENSOR_QOS)
+    tracks_pub = n.create_publisher(TrackedHumanArray, "/ratatouille/tracks", RELIABLE_QOS)
+    cmd_pub = n.create_publisher(TwistStamped, "platform/cmd_vel", RELIABLE_QOS)
+    states = probe.listen(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    _wait_matched(probe, [path_pub, odom_pub, tracks_pub, cmd_pub], proc)
+
+    path_msg = PathMsg()
+    path_msg.header.frame_id = "world"
+    for x, y in straight_path(12.0).points:
+        ps = PoseStamped()
+        ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+        path_msg.poses.append(ps)
+    path_pub.publish(path_msg)
+
+    def send(k):
+        odom, tracks, cmd = _inputs(k, probe)
+        arr = TrackedHumanArray()
+        arr.header.stamp, arr.header.frame_id = probe.node.get_clock().now().to_msg(), "world"
+        for tid, (x, y) in tracks.items():
+            h = TrackedHuman()
+            h.id, h.position.x, h.position.y = tid, float(x), float(y)
+            arr.humans.append(h)
+        tw = TwistStamped()
+        tw.header.stamp, tw.header.frame_id = probe.node.get_clock().now().to_msg(), "base_link"
+        tw.twist.linear.x, tw.twist.angular.z = float(cmd[0]), float(cmd[1])
+        tracks_pub.publish(arr)
+        cmd_pub.publish(tw)
+        probe.spin_for(0.01)
+        odom_pub.publish(odom)            # the pose last: no sample is taken before it arrives
+        return pose_of_odometry(odom), tracks, np.array(cmd)
+
+    # No pose yet: nothing is published, whatever else arrives.
+    probe.spin_for(0.6)
+    assert states == [] and proc.alive()
+
+    # Set 0 again and again until the first state comes back (a first message can be lost
+    # while discovery settles); each repeat the node sampled shows up in the state's lengths.
+    ticks = 12
+    sent = [send(0)]
+    end = time.monotonic() + START_TIMEOUT
+    while not probe.spin_until(lambda: len(states) > 0, 0.1):
+        assert time.monotonic() < end and proc.alive(), proc.log()[-3000:]
+        send(0)
+    received = [states[0]]
+    sent.append(send(1))
+    while len(received) < ticks:
+        assert probe.spin_until(lambda: len(states) > len(received), 5.0), proc.log()[-3000:]
+        received.append(states[len(received)])
+        if len(sent) < ticks:
+            sent.append(send(len(sent)))   # well before the next tick (0.25 s away)
+
+    # Which input set each tick sampled is read off the state's executed commands (unique per
+    # set and copied verbatim), so a tick delayed on a busy machine (sampling a set twice) is
+    # accounted for instead of making the test flaky; the rest must then match exactly.
+    path = polyline_of_path(path_msg)
+    cfg = StateConfig()
+    sent_cmds = np.array([c for _, _, c in sent], dtype=np.float32)
+    checked = 0
+    for k, msg in enumerate(received):
+        got = policy_state_from_msg(msg)
+        assert msg.header.frame_id == "base_link"
+        rows = got.command_history[: got.command_len]
+        idx = [int(np.flatnonzero(np.all(sent_cmds == r, axis=1))[0]) for r in rows]
+        assert idx == sorted(idx) and idx[-1] <= k + 1, idx
+        if got.robot_len != got.command_len:
+            continue                       # the first command and pose arrived on different ticks
+        hist: dict = {}
+        for j in idx:                      # tracks missing at a tick end
+            hist = {tid: hist.get(tid, []) + [np.array(xy)] for tid, xy in sent[j][1].items()}
+        want, _ = build_state(np.array([sent[j][0] for j in idx]), [np.array(hist[t]) for t in sorted(hist)],
+                              path, np.array([sent[j][2] for j in idx]), cfg)
+        assert got.equals(want, atol=0.0), f"state {k} (sets {idx}) differs from build_state"
+        checked += 1
+    assert checked >= ticks - 2
+    assert got.robot_len == 10 and len(set(idx)) >= 8    # lock step held for most ticks
+    assert list(got.human_len)[0] == 10 and got.num_humans == 3
+
+    # Inputs stop: the node goes quiet and says why.
+    count = len(states)
+    probe.spin_for(1.2)
+    assert len(states) <= count + 2 and proc.alive()
+    assert "no state published: robot pose is stale" in proc.log()
+
+
+# ---------------------------------------------------------------------------- policy node
+def _state_msg(probe: Probe, seed: int, age: float = 0.0) -> tuple[PolicyStateMsg, object]:
+    rng = np.random.default_rng(seed)
+    poses = np.column_stack([np.linspace(0, 1.5, 6), rng.normal(0, 0.05, 6), rng.normal(0, 0.05, 6)])
+    tracks = [np.column_stack([np.linspace(3, 2, 4), np.full(4, rng.uniform(-1, 1))])]
+    state, _ = build_state(poses, tracks, straight_path(10.0), rng.uniform([0, -1], [1, 1], (5, 2)))
+    msg = PolicyStateMsg()
+    stamp = probe.node.get_clock().now().nanoseconds * 1e-9 - age
+    msg.header.stamp.sec, msg.header.stamp.nanosec = int(stamp), int((stamp % 1.0) * 1e9)
+    msg.header.frame_id = "base_link"
+    policy_state_to_msg(state, msg)
+    return msg, state
+
+
+def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
+    proc, probe = setups["procs"]["policy"], setups["probes"]["policy"]
+    pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
+    chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
+    _wait_matched(probe, [pub], proc)
+    policy = load_policy(setups["good"])
+
+    # Before any state: zeros from the watchdog.
+    assert probe.spin_until(lambda: len(cmds) >= 3, 10.0), proc.log()[-3000:]
+    assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds)
+
+    # Fresh states at 4 Hz: commands are the model's first action (receding horizon).
+    for k in range(6):
+        msg, state = _state_msg(probe, k)
+        end = time.monotonic() + (START_TIMEOUT if k == 0 else 5.0)
+        stamps = []                       # the same state, re-stamped if a first message is lost
+        while True:
+            pub.publish(msg)
+            stamps.append(msg.header.stamp)
+            t_pub = time.monotonic()
+            if probe.spin_until(lambda: any(c.header.stamp in stamps for c in chunks), 0.4):
+                break
+            assert time.monotonic() < end and proc.alive(), proc.log()[-3000:]
+            msg, state = _state_msg(probe, k)
+        want = policy.predict_action_chunk(state)
+        ch = [c for c in chunks if c.header.stamp in stamps][-1]
+        np.testing.assert_allclose(np.column_stack([ch.v, ch.omega]), want, atol=1e-5)
+        assert abs(sum(ch.probabilities) - 1.0) < 1e-4 and len(ch.probabilities) == 27
+        assert ch.selected == int(np.argmax(ch.probabilities))
+        probe.spin_for(0.02)
+        driving = [c for c in cmds if c.twist.linear.x != 0.0]
+        assert driving, "no non-zero command for a fresh state"
+        np.testing.assert_allclose([driving[-1].twist.linear.x, driving[-1].twist.angular.z], want[0], atol=1e-5)
+        probe.spin_for(0.2)
+
+    # States stop: within state_timeout (+ a watchdog period and slack) the robot is stopped.
+    assert probe.spin_until(lambda: cmds[-1].twist.linear.x == 0.0 and cmds[-1].twist.angular.z == 0.0, 3.0)
+    assert 0.45 < time.monotonic() - t_pub < 2.0     # not before the 0.5 s timeout, not much after
+    n = len(cmds)
+    probe.spin_for(0.3)
+    assert len(cmds) > n and all(c.twist.linear.x == 0.0 for c in cmds[n:])   # and stays stopped
+
+    # A stale state (1 s old by its stamp), a NaN one and an inconsistent one: zero, never motion.
+    stale, _ = _state_msg(probe, 10, age=1.0)
+    nan, _ = _state_msg(probe, 11)
+    nan.path[3] = float("nan")
+    sizes, _ = _state_msg(probe, 12)
+    sizes.human_len = [4, 4]              # sizes inconsistent with the humans array
+    for msg in (stale, nan, sizes):
+        n = len(cmds)
+        pub.publish(msg)
+        probe.spin_for(0.3)
+        assert len(cmds) > n and all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds[n:])
+    assert proc.alive()
+    log = proc.log()
+    assert "state is stale" in log and "malformed state" in log and "stopping the robot" in log
+
+
+def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(setups):
+    proc, probe = setups["procs"]["bad"], setups["probes"]["bad"]
+    pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
+    chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
+    _wait_matched(probe, [pub], proc)
+    for k in range(4):
+        pub.publish(_state_msg(probe, k)[0])
+        probe.spin_for(0.25)
+    assert probe.spin_until(lambda: len(cmds) >= 5, 5.0)
+    assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds)
+    assert chunks == [] and proc.alive()
+    log = proc.log()
+    assert "policy not loaded, publishing only zero commands" in log
+    assert setups["bad_tensor"] in log and "has shape (3, 7)" in log
