@@ -25,6 +25,7 @@ from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg
 
 from ratatouille.chunk_execution import ChunkExecutionConfig, ChunkExecutor
 from ratatouille.policy import load_policy
+from ratatouille.state import empty_state
 from ratatouille.state import collate_states
 
 from .common import RELIABLE_QOS, declare, policy_state_from_msg, run_node, stamp_seconds
@@ -48,6 +49,10 @@ class PolicyNode(Node):
             self.get_logger().error(f"policy not loaded, publishing only zero commands: {self.load_error}")
         else:
             c = self.policy.config
+            # The first forward passes are slow (allocations, kernel selection): pay for them now,
+            # not on the first state while the robot waits.
+            for _ in range(3):
+                self.policy.predict_action_chunk(empty_state(c.state))
             self.get_logger().info(f"policy loaded from {p['checkpoint']}: head {c.head}, H = {c.horizon}, "
                                    f"execution {p['execution_mode']}")
         dt = self.policy.config.state.dt if self.policy is not None else 0.25

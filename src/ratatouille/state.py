@@ -109,6 +109,15 @@ class PolicyState:
         return all(np.allclose(a, b, atol=atol, rtol=0.0) for a, b in pairs)
 
 
+def empty_state(config: StateConfig = StateConfig()) -> PolicyState:
+    """A valid state with no history, no humans and all path nodes at the robot (for warm-up)."""
+    t, p = config.history_steps, config.path_nodes
+    path = np.zeros((p, 4), dtype=np.float32)
+    path[:, 2] = 1.0
+    return PolicyState(path, np.zeros((t, 2), np.float32), 1, np.zeros((t, 2), np.float32), 0,
+                       np.zeros((0, t, 2), np.float32), np.zeros(0, np.int64))
+
+
 def world_to_robot(points: np.ndarray, pose: np.ndarray) -> np.ndarray:
     """Express world-frame (..., 2) points in the frame of robot ``pose`` = (x, y, theta)."""
     c, s = np.cos(pose[2]), np.sin(pose[2])
