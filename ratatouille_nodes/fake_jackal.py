@@ -63,7 +63,7 @@ class FakeJackal(Node):
     def _on_timer(self) -> None:
         now = self.get_clock().now()
         t = now.nanoseconds * 1e-9
-        if self.model.time is not None and t < self.model.time:
+        if self.model.time is not None and t < self.model.time - self.model.TIME_TOLERANCE:
             self.get_logger().warn(f"time went backwards by {self.model.time - t:.3f} s (sim time reset?): "
                                    "model clock restarted, command dropped", throttle_duration_sec=self.throttle)
         self.model.advance_to(t)

@@ -123,8 +123,9 @@ class OverrideMuxNode(Node):
             self._last_estop = bool(msg.data)
 
     def _on_timer(self) -> None:
-        stamp = self.get_clock().now().to_msg()
-        now = stamp.sec + 1e-9 * stamp.nanosec
+        # One conversion for callbacks and timer, so equal clock values compare equal.
+        now_t = self.get_clock().now()
+        stamp, now = now_t.to_msg(), now_t.nanoseconds * 1e-9
         if self._last_t is not None and now < self._last_t:
             # Input drops are logged where they happen; a time reset only shows here.
             self.get_logger().warn(f"time went backwards by {self._last_t - now:.3f} s (sim time reset?): "

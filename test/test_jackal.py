@@ -132,3 +132,16 @@ def test_randomised_commands_stay_within_limits():
         assert abs(m.v - pv) <= n * cfg.a_max * cfg.dt + 1e-9
         assert abs(m.omega - pw) <= n * cfg.alpha_max * cfg.dt + 1e-9
         assert np.all(np.isfinite(m.pose))
+
+
+def test_command_newer_than_the_step_applies_and_rounding_is_not_a_reset():
+    m = JackalModel()
+    m.advance_to(0.0)
+    run(m, 1.0, 0.0, 0.0, 1.0)
+    assert m.v == 1.0
+    # A command received a moment after the step time the next step ends on: still applies.
+    m.command(1.0, 0.0, m.time + 0.0205)
+    m.advance_to(m.time + 0.021)
+    assert m.v == 1.0
+    x = m.pose[0]
+    assert m.advance_to(m.time - 1e-9) == 0 and m.v == 1.0 and m.pose[0] == x

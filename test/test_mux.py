@@ -276,3 +276,14 @@ def test_randomised_inputs_never_nan_over_limit_or_stale():
             assert out.estop == locked and out.expert_override == (expected == "joystick")
             if expected == "none":
                 assert (out.v, out.omega) == (0.0, 0.0)
+
+
+def test_rounding_sized_backward_steps_are_not_resets():
+    # Callback and timer at the same sim tick can differ by float rounding.
+    mux = OverrideMux()
+    t = 1797136000.123456
+    mux.autonomous(0.5, 0.0, now=t + 1e-7)
+    out = mux.output(t)
+    assert out.active_source == "autonomous" and out.events == ()
+    mux.autonomous(0.5, 0.0, now=t + 0.05)
+    assert mux.output(t + 0.05 - 2e-7).active_source == "autonomous"

@@ -5,10 +5,11 @@ are only three processes):
 
 * ``mux``: override_mux from params/override_mux.yaml (one override on the command line),
   driven by a probe that plays joystick, autonomous source (TwistStamped) and e-stop;
-* ``chain``: the collection configuration, unstamped ``/vtr/command`` -> override_mux
-  (Twist out) -> fake_jackal (Twist in) -> ``platform/odom``. After the chain test its mux
-  is stopped and the probe commands the fake Jackal directly (its own command timeout
-  can only be seen when nothing else publishes, and the mux always publishes).
+* ``chain``: the collection configuration on simulated time (the probe publishes
+  ``/clock``, as sim_bridge does), unstamped ``/vtr/command`` -> override_mux (Twist out)
+  -> fake_jackal (Twist in) -> ``platform/odom``, including a sim-time reset. After the
+  chain test its mux is stopped and the probe commands the fake Jackal directly (its own
+  command timeout can only be seen when nothing else publishes, and the mux always does).
 
 Assertions are on behaviour (which source, zero, finite, within limits), with generous
 waits, so a busy machine makes the test slower, not flaky.
@@ -27,7 +28,9 @@ import pytest
 from ros_harness import NodeProcess, Probe, ROOT, unique_domain
 
 from geometry_msgs.msg import Twist, TwistStamped  # noqa: E402
+from builtin_interfaces.msg import Time  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
+from rosgraph_msgs.msg import Clock  # noqa: E402
 from sensor_msgs.msg import Joy  # noqa: E402
 from std_msgs.msg import Bool  # noqa: E402
 
@@ -60,9 +63,9 @@ def setups(tmp_path_factory):
         started.append(mux)
         chain = [NodeProcess("override_mux", dc, log_dir / "chain", params_file=ROOT / "params/override_mux.yaml",
                              params={"autonomous_topic": "/vtr/command", "autonomous_stamped": False,
-                                     "use_stamped": False}),
+                                     "use_stamped": False, "use_sim_time": True}),
                  NodeProcess("fake_jackal", dc, log_dir / "chain", params_file=ROOT / "params/fake_jackal.yaml",
-                             params={"use_stamped": False})]
+                             params={"use_stamped": False, "use_sim_time": True})]
         started += chain
         out = {}
         for name, domain, procs in (("mux", dm, [mux]), ("chain", dc, chain)):
@@ -256,30 +259,65 @@ def test_mux_garbage_never_nan_over_limit_or_stale(setups):
 
 
 # ---------------------------------------------------------------------------- chain and fake Jackal
-def test_unstamped_chain_vtr_command_to_odometry(setups):
+class SimClock:
+    """The probe plays sim_bridge's ``/clock`` (about real time) while spinning."""
+
+    def __init__(self, probe: Probe, t0: float = 100.0, period: float = 0.01):
+        if not hasattr(probe, "_clock_pub"):
+            probe._clock_pub = probe.node.create_publisher(Clock, "/clock", 10)
+        self.probe, self.pub, self.t, self.period = probe, probe._clock_pub, t0, period
+
+    def time_msg(self) -> Time:
+        ns = int(round(self.t * 1e9))
+        return Time(sec=ns // 10**9, nanosec=ns % 10**9)
+
+    def run_until(self, pred, wall_timeout: float, each=None, every: int = 5) -> bool:
+        """Tick until ``pred()``; ``each()`` is called every ``every`` ticks (a 20 Hz source)."""
+        end, k = time.monotonic() + wall_timeout, 0
+        while time.monotonic() < end:
+            if pred():
+                return True
+            self.t += self.period
+            self.pub.publish(Clock(clock=self.time_msg()))
+            if each is not None and k % every == 0:
+                each()
+            k += 1
+            self.probe.spin_for(self.period)
+        return pred()
+
+
+def test_unstamped_chain_vtr_command_to_odometry_on_sim_time(setups):
     s = setups["chain"]
     p = s.probe
+    clock = SimClock(p)
     pub = p.node.create_publisher(Twist, "/vtr/command", RELIABLE_QOS)
     odom = p.listen(Odometry, "platform/odom", SENSOR_QOS)
     cmds = p.listen(Twist, "platform/cmd_vel", RELIABLE_QOS)
     status = p.listen(MuxStatus, "/ratatouille/mux/status", RELIABLE_QOS)
-    ready = p.spin_until(lambda: odom and status and pub.get_subscription_count() > 0, START_TIMEOUT)
+    ready = clock.run_until(lambda: odom and status and pub.get_subscription_count() > 0, START_TIMEOUT)
     assert ready, s.logs()
-    cmd = Twist()
-    cmd.linear.x, cmd.angular.z = 0.6, 0.3
-    end = time.monotonic() + 15.0
-    while time.monotonic() < end and not (odom and odom[-1].twist.twist.linear.x == pytest.approx(0.6)):
-        pub.publish(cmd)
-        p.spin_for(0.05)
-    assert odom[-1].twist.twist.linear.x == pytest.approx(0.6), s.logs()
-    assert odom[-1].twist.twist.angular.z == pytest.approx(0.3), odom[-1].twist.twist
-    assert p.spin_until(lambda: any(m.active_source == "autonomous" for m in status), 5.0), \
-        [m.reason for m in status[-5:]]
-    assert_sane(cmds)
-    # The collection source stops: the mux sends zeros and the robot stops.
-    n0 = len(odom)
-    assert p.spin_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 10.0), s.logs()
-    assert p.spin_until(lambda: status[-1].active_source == "none", 5.0), status[-1].reason
+    drive = lambda: pub.publish(twist(0.6, 0.3))  # noqa: E731
+    for phase in ("first run", "after a sim-time reset"):
+        n0 = len(odom)
+        assert clock.run_until(lambda: any(m.twist.twist.linear.x == pytest.approx(0.6) for m in odom[n0:]),
+                               15.0, each=drive), f"{phase}\n{s.logs()}"
+        m = next(m for m in odom[n0:] if m.twist.twist.linear.x == pytest.approx(0.6))
+        assert m.twist.twist.angular.z == pytest.approx(0.3), m.twist.twist
+        assert stamp_s(m.header) >= clock.t - 5.0          # stamped with sim time
+        assert clock.run_until(lambda: status[-1].active_source == "autonomous", 5.0, each=drive), \
+            [m.reason for m in status[-5:]]
+        assert_sane(cmds)
+        # The collection source stops: the mux sends zeros and the robot stops.
+        n0 = len(odom)
+        assert clock.run_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 10.0), s.logs()
+        assert clock.run_until(lambda: status[-1].active_source == "none", 5.0), status[-1].reason
+        clock.t = 0.0       # the simulator restarts its clock (next episode)
+    assert all(proc.alive() for proc in s.procs), s.logs()
+    assert "time went backwards" in s.procs[0].log()
+
+
+def stamp_s(header) -> float:
+    return header.stamp.sec + 1e-9 * header.stamp.nanosec
 
 
 def twist(v: float, w: float) -> Twist:
@@ -297,32 +335,36 @@ def test_fake_jackal_moves_as_commanded_and_stops_after_timeout(setups):
 
     pub = p.node.create_publisher(Twist, "platform/cmd_vel", RELIABLE_QOS)
     odom = p.received.get("platform/odom") or p.listen(Odometry, "platform/odom", SENSOR_QOS)
-    assert p.spin_until(lambda: len(odom) > 0 and pub.get_subscription_count() > 0, START_TIMEOUT), s.logs()
+    clock = SimClock(p, t0=10.0)
+    assert clock.run_until(lambda: len(odom) > 0 and pub.get_subscription_count() > 0, START_TIMEOUT), s.logs()
+    n_ready = len(odom)
+    assert clock.run_until(lambda: len(odom) > n_ready + 5, 10.0), s.logs()   # fresh odometry after the restart
     assert odom[-1].header.frame_id == "odom" and odom[-1].child_frame_id == "base_link"
     assert odom[-1].twist.twist.linear.x == 0.0
     start = odom[-1].pose.pose
-    # Command 0.5 m/s straight, with NaN garbage mixed in (ignored).
-    n_cmd = len(odom)
-    end = time.monotonic() + 1.0
-    while time.monotonic() < end:
+
+    def command():  # 0.5 m/s straight, with NaN garbage mixed in (ignored)
         pub.publish(twist(0.5, 0.0))
         pub.publish(twist(math.nan, math.inf))
-        p.spin_for(0.05)
-    pub.publish(twist(0.5, 0.0))
-    last_send = p.node.get_clock().now().nanoseconds * 1e-9
+        pub.publish(twist(0.5, 0.0))
+
+    n_cmd, t_end = len(odom), clock.t + 1.0
+    clock.run_until(lambda: clock.t >= t_end, 30.0, each=command)
+    last_send = clock.t - clock.period      # sim time of the last command
     moving = [m.twist.twist.linear.x for m in odom[n_cmd:] if m.twist.twist.linear.x > 0.0]
     assert moving and max(moving) == pytest.approx(0.5), s.logs()
     # Stop commanding: the platform keeps the command for its 0.5 s timeout, then stops.
     n0 = len(odom)
-    assert p.spin_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 10.0), s.logs()
+    assert clock.run_until(lambda: any(m.twist.twist.linear.x == 0.0 for m in odom[n0:]), 20.0), s.logs()
     first_stop = next(m for m in odom[n0:] if m.twist.twist.linear.x == 0.0)
-    stop_t = first_stop.header.stamp.sec + 1e-9 * first_stop.header.stamp.nanosec
-    assert stop_t - last_send >= 0.45, "stopped before the command timeout"
-    assert stop_t - last_send <= 5.0, "did not stop after the command timeout"
-    p.spin_for(0.3)
+    assert stamp_s(first_stop.header) - last_send >= 0.5, "stopped before the command timeout"
+    assert stamp_s(first_stop.header) - last_send <= 2.0, "did not stop after the command timeout"
+    assert [m.twist.twist.linear.x for m in odom[n0:] if stamp_s(m.header) - last_send < 0.45].count(0.0) == 0
+    n1 = len(odom)
+    clock.run_until(lambda: len(odom) > n1 + 10, 10.0)
     end_pose = odom[-1].pose.pose
     assert all(m.pose.pose == end_pose for m in odom[-5:]), "still moving after the stop"
     dist = math.hypot(end_pose.position.x - start.position.x, end_pose.position.y - start.position.y)
-    assert 0.3 <= dist <= 1.5
+    assert 0.5 <= dist <= 1.2     # 1 s commanded + 0.5 s until the timeout, at 0.5 m/s
     assert end_pose.orientation == start.orientation    # straight: heading unchanged
     assert jackal.alive() and "non-finite command ignored" in jackal.log()

@@ -76,6 +76,9 @@ class JackalModel:
         Initial (x, y, yaw) in the odometry frame.
     """
 
+    #: Backward time steps up to this (s) are rounding, not a clock reset.
+    TIME_TOLERANCE = 1e-3
+
     def __init__(self, config: JackalConfig | None = None, pose=(0.0, 0.0, 0.0)):
         self.config = config or JackalConfig()
         self.pose = np.asarray(pose, dtype=np.float64).reshape(3).copy()
@@ -102,8 +105,12 @@ class JackalModel:
         return True
 
     def commanded(self, now: float) -> tuple[float, float]:
-        """The target velocity at ``now``: the last command, or zero once it timed out."""
-        if self._cmd_time is None or not 0.0 <= now - self._cmd_time <= self.config.cmd_timeout:
+        """The target velocity at ``now``: the last command, or zero once it timed out.
+
+        A command received after ``now`` still applies: steps run on the model's fixed
+        grid, which lags the clock by up to one step, and the command is the newest intent.
+        """
+        if self._cmd_time is None or now - self._cmd_time > self.config.cmd_timeout:
             return 0.0, 0.0
         return self._cmd
 
@@ -136,6 +143,9 @@ class JackalModel:
         if not math.isfinite(now):
             return 0
         c = self.config
+        if self.time is not None and self.time - self.TIME_TOLERANCE <= now < self.time:
+            # The fixed grid may sit a rounding error ahead of the clock: not a reset.
+            return 0
         if self.time is None or now < self.time:
             if self.time is not None:
                 self._cmd_time = None

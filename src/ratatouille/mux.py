@@ -207,6 +207,9 @@ class OverrideMux:
         Timeouts, limits and the joystick mapping.
     """
 
+    #: Backward time steps up to this (s) are rounding, not a clock reset.
+    TIME_TOLERANCE = 1e-3
+
     def __init__(self, config: MuxConfig | None = None):
         self.config = config or MuxConfig()
         self._joy = _Source("joystick", self.config.joy_timeout, engaged=False)
@@ -219,19 +222,26 @@ class OverrideMux:
         self.last_event = ""
 
     # ------------------------------------------------------------------ time
-    def _advance(self, now: float) -> bool:
-        """Track ``now``; on time going backwards forget every source's freshness.
+    def _advance(self, now: float) -> float | None:
+        """Track ``now`` and return the time to use; on a real backward jump forget every
+        source's freshness.
 
-        Returns False (and records why) when ``now`` itself is unusable.
+        A step back smaller than :attr:`TIME_TOLERANCE` is float rounding (seconds as a
+        double near 1.8e9 resolve only ~0.2 us; sim-time callbacks and timers share a
+        tick), not a reset: time is held at the last value instead. Returns None (and
+        records why) when ``now`` itself is unusable.
         """
         if not _finite(now):
             self._event(f"ignored a non-finite time {now!r}")
-            return False
+            return None
         now = float(now)
         if self._last_now is not None and now < self._last_now:
+            if self._last_now - now <= self.TIME_TOLERANCE:
+                return self._last_now
             # A sim-time reset (or a clock jump): receipt times are now in the future and
             # stamps incomparable, so nothing is fresh until it speaks again. The e-stop
-            # lock is a latched state, not a stream, so it is kept.
+            # lock is a latched state, not a stream, so it is kept (a heartbeat e-stop
+            # restarts its timeout at the new time).
             self._event(f"time went backwards by {self._last_now - now:.3f} s (sim time reset?): "
                         "all sources reset to stale")
             self._joy.reset()
@@ -239,7 +249,7 @@ class OverrideMux:
             if self._estop_received is not None:
                 self._estop_received = now
         self._last_now = now
-        return True
+        return now
 
     def _event(self, text: str) -> None:
         self.last_event = text
@@ -279,7 +289,8 @@ class OverrideMux:
 
         Missing axes read 0 and missing buttons read released, as teleop_twist_joy.
         """
-        if not self._advance(now):
+        now = self._advance(now)
+        if now is None:
             return False
         m = self.config.joy
         try:
@@ -318,7 +329,8 @@ class OverrideMux:
 
     def autonomous(self, v: float, omega: float, now: float, stamp: float | None = None) -> bool:
         """A command of the autonomous source; returns whether it was accepted."""
-        if not self._advance(now):
+        now = self._advance(now)
+        if now is None:
             return False
         if not _finite(v, omega):
             self._event(f"autonomous command dropped: non-finite (v={v}, omega={omega})")
@@ -333,7 +345,8 @@ class OverrideMux:
 
     def estop(self, locked: bool, now: float) -> None:
         """The e-stop lock: True locks (zero output) until a False arrives."""
-        if not self._advance(now):
+        now = self._advance(now)
+        if now is None:
             return
         self._locked = bool(locked)
         self._estop_received = float(now)
@@ -348,10 +361,10 @@ class OverrideMux:
 
     def output(self, now: float) -> MuxOutput:
         """The command to publish at ``now``, with its status; always finite and in limits."""
-        ok = self._advance(now)
+        now = self._advance(now)
         events, self._events = tuple(self._events), []
         c = self.config
-        if not ok:
+        if now is None:
             return MuxOutput(0.0, 0.0, "none", False, self._locked, "no usable time: zero", events=events)
 
         locked = self._locked
