@@ -126,7 +126,7 @@ class OverrideMuxNode(Node):
         # One conversion for callbacks and timer, so equal clock values compare equal.
         now_t = self.get_clock().now()
         stamp, now = now_t.to_msg(), now_t.nanoseconds * 1e-9
-        if self._last_t is not None and now < self._last_t:
+        if self._last_t is not None and now < self._last_t - self.mux.TIME_TOLERANCE:
             # Input drops are logged where they happen; a time reset only shows here.
             self.get_logger().warn(f"time went backwards by {self._last_t - now:.3f} s (sim time reset?): "
                                    "all sources reset to stale", throttle_duration_sec=self.throttle)
