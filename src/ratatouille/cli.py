@@ -35,30 +35,14 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.horizon is not None:
         overrides["policy"] = {"horizon": args.horizon}
     cfg = make_config(args.preset, args.schedule, **overrides)
-    evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes) \
-        if cfg.best_metric == "closed_loop" else None
+    evaluator = None
+    if cfg.best_metric == "closed_loop":
+        from .sim.evaluate import make_closed_loop_evaluator
+        evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes)
     summary = train(cfg, args.data, args.out, resume=not args.no_resume, evaluator=evaluator,
                     progress=not args.no_progress, stop_at_step=args.stop_at_step)
     print(json.dumps(summary))
     return 0
-
-
-def make_closed_loop_evaluator(scenarios: str, episodes_per_scenario: int):
-    """The trainer's "best" criterion in closed loop: normalised reward on ``scenarios``."""
-    from .sim.evaluate import closed_loop_score, expert_reference
-    from .sim.scenarios import load_scenarios
-
-    chosen = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in load_scenarios(scenarios)]
-    reference = expert_reference(chosen)  # computed (or read from cache) once, not per evaluation
-
-    def evaluate(policy) -> dict:
-        metrics = closed_loop_score(policy, chosen, reference=reference)
-        score = metrics["normalized_reward"]
-        if score is None:  # the expert's mean return is not positive on these episodes
-            score = metrics["reward"]
-        return {"score": float(score),
-                **{k: float(metrics[k]) for k in ("success_rate", "collisions_per_meter", "reward")}}
-    return evaluate
 
 
 def _cmd_presets(args: argparse.Namespace) -> int:

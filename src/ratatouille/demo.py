@@ -26,7 +26,7 @@ def run_demo(args: argparse.Namespace) -> int:
     from .presets import make_config, scaled_schedule
     from .sim.cli import format_table
     from .sim.collect import collect
-    from .sim.evaluate import evaluate, expert_reference
+    from .sim.evaluate import evaluate, expert_reference, make_closed_loop_evaluator
     from .sim.scenarios import load_scenarios
     from .train import train
 
@@ -46,7 +46,8 @@ def run_demo(args: argparse.Namespace) -> int:
 
     print(f"[demo] 2/3 training the ratatouille preset for {args.steps} steps ...", flush=True)
     cfg = make_config("ratatouille", "cpu", seed=args.seed, **scaled_schedule(args.steps))
-    train(cfg, data, out / "train")
+    evaluator = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes, workers=args.workers)
+    train(cfg, data, out / "train", evaluator=evaluator)
 
     print("[demo] 3/3 closed-loop evaluation ...", flush=True)
     scenarios = [sc.with_seeds(sc.seeds[:args.episodes_per_scenario]) for sc in suite]

@@ -24,12 +24,14 @@ take its output at index ``len - 1``.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
-import torch
 
 from .paths import PathPolyline
+
+if TYPE_CHECKING:  # torch is imported where batches are built, so ROS nodes start without it
+    import torch
 
 
 @dataclass(frozen=True)
@@ -269,6 +271,8 @@ class StateBatch:
 
     def flipped(self, which: torch.Tensor | None = None) -> "StateBatch":
         """Mirror the states selected by boolean ``which`` (B,) (all when None)."""
+        import torch
+
         b = self.batch_size
         sign = torch.ones(b, dtype=self.path.dtype, device=self.path.device)
         sign = -sign if which is None else torch.where(which, -sign, sign)
@@ -290,6 +294,8 @@ _BATCH_FIELDS = ("path", "robot_history", "robot_len", "command_history", "comma
 
 def collate_states(states: Sequence[PolicyState]) -> StateBatch:
     """Stack states into a :class:`StateBatch`, padding humans to the batch maximum."""
+    import torch
+
     if len(states) == 0:
         raise ValueError("cannot collate an empty list of states")
     b = len(states)

@@ -4,6 +4,8 @@
 # Schedules keep the paper's ratios: perturbation period P = steps / 40 and the
 # decay start D = 0.375 * steps (paper: 2M steps, P = 50k, D = 750k).
 schedules:
+  # "Best" (for reset-to-best and the exported policy) is the closed-loop normalised reward on
+  # the validation scenarios (seeds disjoint from suite27's), 1 episode per scenario.
   paper:
     steps: 2000000
     perturb_period: 50000
@@ -11,14 +13,20 @@ schedules:
     eval_every: 10000
     log_every: 1000
     checkpoint_every: 10000
-  cpu:   # ends in under 15 minutes on the project's 2-core machine (see bench/train_throughput.py)
-    steps: 8000
-    perturb_period: 200
-    perturb_decay_start: 3000
-    eval_every: 100
-    log_every: 50
-    checkpoint_every: 1000
-  smoke:  # for tests and the quick demo: a few steps, same ratios
+    best_metric: closed_loop
+    val_scenarios: validation
+    val_episodes: 1
+  cpu:   # <= 15 minutes on the project's 2-core machine (see docs/training.md for the timing)
+    steps: 4800
+    perturb_period: 120
+    perturb_decay_start: 1800
+    eval_every: 120
+    log_every: 40
+    checkpoint_every: 600
+    best_metric: closed_loop
+    val_scenarios: validation
+    val_episodes: 1
+  smoke:  # for tests: a few steps, same ratios, validation loss as "best" (no simulator runs)
     steps: 40
     perturb_period: 1
     perturb_decay_start: 15
