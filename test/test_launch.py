@@ -70,12 +70,16 @@ def test_ctrl_c_stops_every_node(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "ratatouille.cli", "launch", str(stack_file),
                              "--set", f"mpc.command_topic={marker}"], env=env, cwd=ROOT,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    time.sleep(5.0)
-    running = subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
-    assert running, "the mpc node did not start"
+    def node_pids():
+        return subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
+
+    deadline = time.monotonic() + 60.0
+    while not node_pids() and time.monotonic() < deadline:
+        time.sleep(0.5)
+    assert node_pids(), "the mpc node did not start"
+    time.sleep(2.0)  # let the nodes finish starting, so the interrupt meets running spins
     proc.send_signal(signal.SIGINT)
     out, _ = proc.communicate(timeout=30)
     assert proc.returncode == 130, out[-2000:]
     assert "Ctrl-C: stopping every node" in out
-    left = subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
-    assert left == [], "a node outlived the launcher"
+    assert node_pids() == [], "a node outlived the launcher"

@@ -107,7 +107,9 @@ def test_presets_keep_paper_ratios_and_ablate_one_thing():
     paper, cpu = make_config("ratatouille", "paper"), make_config("ratatouille", "cpu")
     assert (paper.steps, paper.perturb_period, paper.perturb_decay_start) == (2_000_000, 50_000, 750_000)
     assert cpu.steps / cpu.perturb_period == 40 and cpu.perturb_decay_start / cpu.steps == 0.375
-    rat = make_config("ratatouille")
+    assert cpu.lr == 1e-3 and cpu.best_metric == "closed_loop"   # see presets.yaml for why
+    rat = make_config("ratatouille", "paper")
+    assert rat.best_metric == "closed_loop" and rat.val_scenarios == "validation"
     assert (rat.policy.head, rat.policy.horizon, rat.policy.path_embed_dim) == ("hybrid", 3, 16)
     assert (rat.optimizer, rat.lr, rat.weight_decay, rat.flip, rat.perturb, rat.reset_to_best) == \
         ("adamw", 1e-4, 5e-3, True, True, True)

@@ -240,8 +240,8 @@ class Launcher:
             self.stop()
 
     def run(self, timeout: float | None = None) -> int:
-        self.start()
         try:
+            self.start()
             return self.wait(timeout)
         except KeyboardInterrupt:
             self._say("Ctrl-C: stopping every node")

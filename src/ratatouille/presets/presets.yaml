@@ -17,6 +17,10 @@ schedules:
     val_scenarios: validation
     val_episodes: 1
   cpu:   # <= 15 minutes on the project's 2-core machine (see docs/training.md for the timing)
+    # 2M steps squeezed into 4.8k leave only P = 120 steps to recover from each 30% perturbation;
+    # at lr 1e-4 the network never did (best stayed at step 120, validation loss flat), so the cpu
+    # schedule trains 10x faster. The paper schedule keeps the paper's 1e-4.
+    lr: 0.001
     steps: 4800
     perturb_period: 120
     perturb_decay_start: 1800
