@@ -1,0 +1,84 @@
+"""YOLOX: official names/shapes, the conformance vector, strict loading, NMS post-processing."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from ratatouille.perception.yolox import (YOLOX, StateDictMismatch, load_checkpoint, load_yolox_state_dict,
+                                          postprocess, save_checkpoint, yolox_config)
+
+REF = Path(__file__).parent / "data" / "yolox"   # copied from shared/reference/yolox (see its README)
+
+
+def _reference_entries(name):
+    lines = (REF / f"yolox_{name}_state_dict.txt").read_text().splitlines()
+    return [tuple(line.split("\t")[:2]) for line in lines if line and not line.startswith("#")]
+
+
+@pytest.mark.parametrize("name", ["nano", "tiny", "s", "m"])
+def test_state_dict_names_and_shapes_match_official(name):
+    sd = YOLOX(yolox_config(name)).state_dict()
+    assert [(k, str(tuple(v.shape))) for k, v in sd.items()] == _reference_entries(name)
+
+
+def test_conformance_vector_reproduced():
+    z = np.load(REF / "yolox_nano_vector.npz")
+    sd = {k[3:]: torch.from_numpy(z[k]) for k in z.files if k.startswith("sd/")}
+    model = load_yolox_state_dict(YOLOX(yolox_config("nano")), sd).eval()
+    with torch.no_grad():
+        out = model(torch.from_numpy(z["input"])).numpy()
+    assert out.shape == z["output"].shape == (1, 336, 85)
+    assert np.abs(out - z["output"]).max() < 1e-3
+    # The vector discriminates: a fresh model (other weights) is far from it.
+    with torch.no_grad():
+        other = YOLOX(yolox_config("nano")).eval()(torch.from_numpy(z["input"])).numpy()
+    assert np.abs(other - z["output"]).max() > 1e-2
+
+
+def test_missing_entry_is_named():
+    model = YOLOX(yolox_config("nano", num_classes=1))
+    sd = model.state_dict()
+    del sd["head.obj_preds.1.weight"]
+    with pytest.raises(StateDictMismatch, match=r"missing: head\.obj_preds\.1\.weight"):
+        load_yolox_state_dict(YOLOX(yolox_config("nano", num_classes=1)), sd)
+
+
+def test_misshapen_entry_is_named():
+    sd = YOLOX(yolox_config("nano", num_classes=80)).state_dict()
+    with pytest.raises(StateDictMismatch, match=r"head\.cls_preds\.0\.weight: checkpoint \(80, 64, 1, 1\), "
+                                                r"model \(1, 64, 1, 1\)"):
+        load_yolox_state_dict(YOLOX(yolox_config("nano", num_classes=1)), sd)
+    # tiny's weights into nano: the stem is named
+    with pytest.raises(StateDictMismatch, match=r"backbone\.backbone\.stem\.conv\.conv\.weight"):
+        load_yolox_state_dict(YOLOX(yolox_config("nano")), YOLOX(yolox_config("tiny")).state_dict())
+
+
+def test_official_style_checkpoint_loads(tmp_path):
+    model = YOLOX(yolox_config("tiny"))
+    torch.save({"model": model.state_dict(), "start_epoch": 300}, tmp_path / "yolox_tiny.pth")
+    loaded, meta = load_checkpoint(tmp_path / "yolox_tiny.pth", name="tiny")
+    assert meta["person_class"] == 0 and loaded.config.num_classes == 80 and not loaded.training
+    with pytest.raises(StateDictMismatch, match="yolox_tiny.pth"):
+        load_checkpoint(tmp_path / "yolox_tiny.pth", name="s")
+    save_checkpoint(tmp_path / "ours.pth", YOLOX(yolox_config("nano", 1)), {"channels": "reflec_range"})
+    ours, meta = load_checkpoint(tmp_path / "ours.pth")
+    assert ours.config.num_classes == 1 and meta["channels"] == "reflec_range"
+
+
+def test_postprocess_threshold_and_nms():
+    # cx, cy, w, h, obj, cls0, cls1
+    pred = np.array([[50, 50, 20, 40, 0.9, 0.9, 0.1],     # kept
+                     [52, 50, 20, 40, 0.8, 0.9, 0.1],     # overlaps the first: suppressed
+                     [52, 50, 20, 40, 0.8, 0.1, 0.9],     # same box, other class: kept (class-aware)
+                     [200, 50, 10, 30, 0.9, 0.5, 0.0],    # kept
+                     [300, 50, 10, 30, 0.2, 0.9, 0.0]],   # below threshold
+                    dtype=np.float32)
+    det = postprocess(pred, score_threshold=0.3, nms_iou=0.45)
+    assert len(det) == 3
+    np.testing.assert_allclose(det.boxes[0], [40, 30, 60, 70])
+    assert sorted(det.classes.tolist()) == [0, 0, 1]
+    person = postprocess(pred, score_threshold=0.3, classes=(0,))
+    assert person.classes.tolist() == [0, 0]
+    assert len(postprocess(pred[:0])) == 0
