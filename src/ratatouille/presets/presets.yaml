@@ -17,16 +17,19 @@ schedules:
     val_scenarios: validation
     val_episodes: 1
   cpu:   # <= 15 minutes on the project's 2-core machine (see docs/training.md for the timing)
-    # 2M steps squeezed into 4.8k leave only P = 120 steps to recover from each 30% perturbation;
-    # at lr 1e-4 the network never did (best stayed at step 120, validation loss flat), so the cpu
-    # schedule trains 10x faster. The paper schedule keeps the paper's 1e-4.
+    # The paper's ratios (P = steps / 40) cannot survive a 400x shorter run: what a perturbed
+    # network needs is enough absolute steps to recover. With P = 120 (the ratio) the network
+    # never recovered from a 30% perturbation and reset-to-best kept restoring the step-240
+    # network for the whole run. The cpu schedule therefore perturbs every 960 steps (5 periods;
+    # decay from step 1920) and trains at lr 1e-3, 10x the paper's, to fit in 4.8k steps.
+    # "Best" is judged every 240 steps, four times per period.
     lr: 0.001
     steps: 4800
-    perturb_period: 120
-    perturb_decay_start: 1800
-    eval_every: 120
+    perturb_period: 960
+    perturb_decay_start: 1920
+    eval_every: 240
     log_every: 40
-    checkpoint_every: 600
+    checkpoint_every: 480
     best_metric: closed_loop
     val_scenarios: validation
     val_episodes: 1

@@ -1,0 +1,214 @@
+"""Write docs/results.md (and its figures) from experiments/results/*.json.
+
+Every number in the report comes from a result file written by
+experiments/run_study.py; runs not yet done show as "pending". The hand-written
+discussion lives in experiments/discussion.md and is included verbatim.
+
+    python experiments/report.py [--trajectory]   # --trajectory also redraws the nine-human figure
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from run_study import RESULTS, ROOT, load_study  # noqa: E402
+
+DOC = ROOT / "docs" / "results.md"
+FIG = ROOT / "docs" / "figures"
+METRICS = [("success_rate", "SR", "{:.3f}"), ("collisions_per_meter", "CPM", "{:.4f}"),
+           ("navigation_time", "NT (s)", "{:.1f}"), ("normalized_reward", "norm. reward", "{:.3f}")]
+# The paper's real-to-sim success rates (its Figure "Real-to-sim success rates" and text).
+PAPER_SR = {"base": 0.278, "ratatouille": 0.981, "continuous": 0.935}
+ABLATIONS = ["base", "ratatouille", "no_flip", "no_perturbation", "no_reset_to_best", "path_embedding_128",
+             "adam", "no_weight_decay", "continuous", "discrete", "h1"]
+
+
+def load_results() -> dict:
+    return {p.stem: json.loads(p.read_text()) for p in sorted(RESULTS.glob("*.json"))}
+
+
+def fmt(x, f) -> str:
+    return "-" if x is None or x != x else f.format(x)
+
+
+def mean_sd(values: list[float]) -> tuple[float, float]:
+    if not values:
+        return float("nan"), float("nan")
+    return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
+
+
+def runs_of(results: dict, preset: str, data: str) -> list[dict]:
+    return [r for r in results.values() if "run" in r and r["run"]["preset"] == preset and r["run"]["data"] == data]
+
+
+def seed_table(results: dict, rows: list[tuple[str, str, str]]) -> str:
+    head = "| model | data | seeds | " + " | ".join(m[1] for m in METRICS) + " |"
+    lines = [head, "|" + "---|" * (3 + len(METRICS))]
+    for label, preset, data in rows:
+        rs = runs_of(results, preset, data)
+        cells = []
+        for key, _, f in METRICS:
+            m, sd = mean_sd([r["overall"][key] for r in rs if r["overall"].get(key) == r["overall"].get(key)])
+            cells.append("pending" if not rs else (fmt(m, f) + (f" ± {fmt(sd, f)}" if len(rs) > 1 else "")))
+        lines.append(f"| {label} | {data} | {len(rs)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def run_table(results: dict, names: list[str]) -> str:
+    lines = ["| run | preset | data | seed | " + " | ".join(m[1] for m in METRICS) + " | outcomes | train (s) |",
+             "|" + "---|" * (6 + len(METRICS))]
+    for name in names:
+        r = results.get(name)
+        if r is None:
+            lines.append(f"| {name} | | | | " + " | ".join("pending" for _ in METRICS) + " | | |")
+            continue
+        o, run = r["overall"], r["run"]
+        outcomes = ", ".join(f"{k} {v}" for k, v in sorted(r["outcomes"].items(), key=lambda kv: -kv[1]))
+        lines.append(f"| {name} | {run['preset']} | {run['data']} | {run['seed']} | "
+                     + " | ".join(fmt(o.get(k), f) for k, _, f in METRICS)
+                     + f" | {outcomes} | {r['train'].get('elapsed_s', float('nan')):.0f} |")
+    return "\n".join(lines)
+
+
+def group_table(results: dict, names: list[str]) -> str:
+    groups = ["straight", "circle_cw", "circle_ccw"]
+    lines = ["| run | " + " | ".join(f"SR {g}" for g in groups) + " | " + " | ".join(f"norm {g}" for g in groups) + " |",
+             "|" + "---|" * (1 + 2 * len(groups))]
+    for name in names:
+        r = results.get(name)
+        if r is None:
+            lines.append(f"| {name} | " + " | ".join("pending" for _ in range(2 * len(groups))) + " |")
+            continue
+        pg = r["per_group"]
+        lines.append(f"| {name} | " + " | ".join(fmt(pg.get(g, {}).get("success_rate"), "{:.3f}") for g in groups)
+                     + " | " + " | ".join(fmt(pg.get(g, {}).get("normalized_reward"), "{:.3f}") for g in groups) + " |")
+    return "\n".join(lines)
+
+
+def ablation_chart(results: dict, path: Path) -> Path | None:
+    names, sr, norm = [], [], []
+    for preset in ABLATIONS:
+        rs = runs_of(results, preset, "large")
+        if rs:
+            names.append(preset)
+            sr.append(statistics.fmean(r["overall"]["success_rate"] for r in rs))
+            norm.append(statistics.fmean(r["overall"]["normalized_reward"] for r in rs))
+    if not names:
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, vals, title in ((axes[0], sr, "success rate"), (axes[1], norm, "normalised reward")):
+        colours = ["tab:red" if n == "base" else "tab:green" if n == "ratatouille" else "tab:gray" for n in names]
+        ax.barh(names, vals, color=colours)
+        ax.set_title(title)
+        ax.axvline(0, color="k", lw=0.5)
+        ax.invert_yaxis()
+    fig.suptitle("Ablations on the 108 suite episodes (mean over seeds)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def horizon_curve(results: dict, path: Path) -> Path | None:
+    pts = []
+    for h, preset in ((1, "h1"), (2, "h2"), (3, "ratatouille"), (4, "h4"), (5, "h5")):
+        rs = runs_of(results, preset, "large")
+        if rs:
+            pts.append((h, statistics.fmean(r["overall"]["success_rate"] for r in rs),
+                        statistics.fmean(r["overall"]["normalized_reward"] for r in rs)))
+    if not pts:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    hs = [p[0] for p in pts]
+    ax.plot(hs, [p[1] for p in pts], "o-", label="success rate")
+    ax.plot(hs, [p[2] for p in pts], "s-", label="normalised reward")
+    ax.set_xlabel("action horizon H")
+    ax.set_xticks([1, 2, 3, 4, 5])
+    ax.legend()
+    ax.set_title("Action-chunking horizon")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def trajectory_figure(results: dict, path: Path) -> Path | None:
+    """The best Ratatouille run among nine humans (3 static, 6 dynamic), chunks drawn."""
+    from ratatouille.sim.evaluate import evaluate
+    from ratatouille.sim.plots import trajectory_png
+    from ratatouille.sim.scenarios import load_scenarios
+
+    rs = runs_of(results, "ratatouille", "large")
+    if not rs:
+        return None
+    best = max(rs, key=lambda r: r["overall"]["normalized_reward"])
+    scenario = [sc for sc in load_scenarios("suite27") if sc.name == "circle_ccw_s3_d6"][0]
+    out = evaluate(str(ROOT / best["checkpoint"]), [scenario.with_seeds(scenario.seeds[:1])], keep_logs={0})
+    trajectory_png(out["logs"][0], path)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--trajectory", action="store_true", help="redraw the trajectory figure (runs one episode)")
+    args = ap.parse_args(argv)
+    study, results = load_study(), load_results()
+    FIG.mkdir(parents=True, exist_ok=True)
+    ablation_chart(results, FIG / "ablations.png")
+    horizon_curve(results, FIG / "horizon.png")
+    if args.trajectory:
+        trajectory_figure(results, FIG / "trajectory_nine_humans.png")
+
+    data_rows = ["| dataset | collection | episodes kept | samples | expert share |", "|---|---|---|---|---|"]
+    for name, spec in study["datasets"].items():
+        d = results.get(f"data_{name}")
+        what = f"{spec['driver']}, {spec['scenarios']} x {spec['repeats']} seeds (seed {spec['seed']})" + (
+            ", no clockwise paths" if spec.get("no_cw") else "")
+        data_rows.append(f"| {name} | {what} | " + (f"{d['kept']}/{d['episodes']} | {d['samples']} | {d['expert_share']:.1%} |"
+                                                    if d else "pending | | |"))
+    names = [r["name"] for r in study["runs"]]
+    done = sum(n in results for n in names)
+    parts = [
+        "# The sim-to-sim study\n",
+        "Generated by `python experiments/report.py` from `experiments/results/*.json`, which",
+        "`python experiments/run_study.py` writes (configuration: `experiments/study.yaml`, schedule",
+        f"`{study['schedule']}`, evaluation on the 108 episodes of `{study['evaluation']['scenarios']}`).",
+        f"Runs done: {done} of {len(names)}; the rest show as pending and fill in when the study resumes.\n",
+        "## Data\n", "\n".join(data_rows), "",
+        "## Base vs Ratatouille\n",
+        seed_table(results, [("Base", "base", "large"), ("Ratatouille", "ratatouille", "large"),
+                             ("Base", "base", "small"), ("Ratatouille", "ratatouille", "small")]), "",
+        "## Every run\n", run_table(results, names), "",
+        "![ablations](figures/ablations.png)\n",
+        "## Action horizon\n", "![horizon](figures/horizon.png)\n",
+        "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
+        group_table(results, ["ratatouille_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
+        "## Ratatouille among nine humans\n",
+        "Circle (counter-clockwise), 3 static and 6 dynamic humans; the purple segments are the predicted",
+        "3-step chunks every 2 s (`python experiments/report.py --trajectory`).\n",
+        "![trajectory](figures/trajectory_nine_humans.png)\n",
+        "## Reproduce\n",
+        "```bash\n.venv/bin/python experiments/run_study.py --commit   # resumes; --list shows progress\n"
+        ".venv/bin/python experiments/report.py --trajectory\n```\n",
+    ]
+    discussion = ROOT / "experiments" / "discussion.md"
+    if discussion.exists():
+        parts += [discussion.read_text()]
+    DOC.write_text("\n".join(parts))
+    print(f"wrote {DOC.relative_to(ROOT)} ({done}/{len(names)} runs)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

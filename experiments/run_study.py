@@ -1,0 +1,149 @@
+"""Run the sim-to-sim study of experiments/study.yaml, resuming where it stopped.
+
+For every dataset a run needs (in run order): collect it with the simulator's
+data-collection mix unless ``runs/study/data/<name>.npz`` exists. For every run:
+train with ``ratatouille train`` (which itself resumes from ``last.pt``), then
+evaluate the exported policy on the evaluation suite and write
+``experiments/results/<run>.json``. A run whose result file exists is skipped, so
+the study can span several sittings; ``--commit`` commits each result as it
+lands. Expert references (for the normalised reward) are cached in
+``experiments/cache`` so every sitting normalises against the same numbers.
+
+    python experiments/run_study.py [--only NAME ...] [--max-runs N] [--workers 2] [--commit]
+    python experiments/run_study.py --list
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "experiments" / "study.yaml"
+RESULTS = ROOT / "experiments" / "results"
+WORK = ROOT / "runs" / "study"
+os.environ.setdefault("RATATOUILLE_CACHE", str(ROOT / "experiments" / "cache"))
+
+
+def load_study(path: Path = STUDY) -> dict:
+    study = yaml.safe_load(path.read_text())
+    names = [r["name"] for r in study["runs"]]
+    if len(set(names)) != len(names):
+        raise ValueError(f"{path}: run names must be unique")
+    for r in study["runs"]:
+        if r["data"] not in study["datasets"]:
+            raise ValueError(f"{path}: run {r['name']} uses unknown dataset {r['data']!r}")
+    return study
+
+
+def dataset_path(name: str) -> Path:
+    return WORK / "data" / f"{name}.npz"
+
+
+def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
+    """Collect dataset ``name`` unless it is on disk; its statistics go to results/data_<name>.json."""
+    from ratatouille.sim.collect import collect
+    from ratatouille.sim.scenarios import load_scenarios
+
+    path = dataset_path(name)
+    if path.exists():
+        return path
+    path.parent.mkdir(parents=True, exist_ok=True)
+    print(f"[study] collecting dataset {name}: {spec}", flush=True)
+    t0 = time.perf_counter()
+    stats = collect(spec["driver"], load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
+                    seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True)
+    stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)))
+    write_result(RESULTS / f"data_{name}.json", stats, commit, f"study: dataset {name}")
+    print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
+          f"expert share {stats['expert_share']:.1%}", flush=True)
+    return path
+
+
+def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(doc, indent=1, default=float) + "\n")
+    if commit:
+        paths = [str(path.relative_to(ROOT))]
+        cache = ROOT / "experiments" / "cache"
+        if cache.exists():
+            paths.append(str(cache.relative_to(ROOT)))
+        subprocess.run(["git", "add", *paths], cwd=ROOT, check=False)
+        subprocess.run(["git", "commit", "-q", "-m", message, "--", *paths], cwd=ROOT, check=False)
+
+
+def train_run(run: dict, schedule: str, data: Path) -> Path:
+    out = WORK / run["name"]
+    cmd = [sys.executable, "-m", "ratatouille.cli", "train", "--data", str(data), "--out", str(out),
+           "--preset", run["preset"], "--schedule", run.get("schedule", schedule), "--seed", str(run["seed"]),
+           "--no-progress"]
+    print(f"[study] training {run['name']}: {' '.join(cmd[3:])}", flush=True)
+    subprocess.run(cmd, cwd=ROOT, check=True)
+    return out
+
+
+def evaluate_run(run: dict, out: Path, scenarios: str, workers: int) -> dict:
+    from ratatouille.sim.evaluate import evaluate, expert_reference
+    from ratatouille.sim.scenarios import load_scenarios
+
+    suite = load_scenarios(scenarios)
+    reference = expert_reference(suite, workers)
+    t0 = time.perf_counter()
+    res = evaluate(str(out / "policy.pt"), suite, workers, reference)
+    summary = json.loads((out / "summary.json").read_text())
+    return {"run": run, "train": summary, "eval_s": time.perf_counter() - t0, "scenarios": scenarios,
+            "overall": res["overall"], "per_group": res["per_group"],
+            "outcomes": _count(r.outcome for r in res["results"]),
+            "checkpoint": str((out / "policy.pt").relative_to(ROOT))}
+
+
+def _count(items) -> dict:
+    out: dict = {}
+    for x in items:
+        out[x] = out.get(x, 0) + 1
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", nargs="*", help="run only these runs (by name)")
+    ap.add_argument("--max-runs", type=int, default=None, help="stop after this many new runs")
+    ap.add_argument("--workers", type=int, default=2, help="simulator worker processes")
+    ap.add_argument("--commit", action="store_true", help="git-commit each result file as it lands")
+    ap.add_argument("--list", action="store_true", help="show which runs are done and stop")
+    args = ap.parse_args(argv)
+
+    study = load_study()
+    runs = [r for r in study["runs"] if not args.only or r["name"] in args.only]
+    if args.list:
+        for r in runs:
+            done = (RESULTS / f"{r['name']}.json").exists()
+            print(f"{'done' if done else 'todo':5s} {r['name']:24s} {r['preset']:20s} data={r['data']} seed={r['seed']}")
+        return 0
+    new = 0
+    for run in runs:
+        result_file = RESULTS / f"{run['name']}.json"
+        if result_file.exists():
+            continue
+        if args.max_runs is not None and new >= args.max_runs:
+            break
+        data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
+        out = train_run(run, study["schedule"], data)
+        doc = evaluate_run(run, out, study["evaluation"]["scenarios"], args.workers)
+        write_result(result_file, doc, args.commit, f"study: {run['name']} result")
+        o = doc["overall"]
+        print(f"[study] {run['name']}: SR {o['success_rate']:.3f} CPM {o['collisions_per_meter']:.4f} "
+              f"norm {o.get('normalized_reward', float('nan')):.3f}", flush=True)
+        new += 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
