@@ -20,6 +20,7 @@
     v_max: 1.0
     omega_max: 1.0
     log_throttle_s: 2.0
+    publish_on_input: true                # also publish at once when an input is accepted (lower latency)
     # Joystick mapping, teleop_twist_joy's names (Jackal controller: L1 deadman, R1 turbo).
     enable_button: 4
     enable_turbo_button: 5

@@ -67,6 +67,7 @@ class OverrideMuxNode(Node):
             v_max=1.0,
             omega_max=1.0,
             log_throttle_s=2.0,
+            publish_on_input=True,
             **{name: getattr(jm, field) for name, field in JOY_PARAMS.items()},
         )
         self.p = p
@@ -109,11 +110,18 @@ class OverrideMuxNode(Node):
     def _on_joy(self, msg: Joy) -> None:
         if not self.mux.joy(list(msg.axes), list(msg.buttons), self._now(), self._stamp(msg)):
             self.get_logger().error(self.mux.last_event, throttle_duration_sec=self.throttle)
+        elif self.p["publish_on_input"]:
+            self._on_timer()
 
     def _on_autonomous(self, msg) -> None:
         v, w = twist_values(msg)
         if not self.mux.autonomous(v, w, self._now(), self._stamp(msg)):
             self.get_logger().error(self.mux.last_event, throttle_duration_sec=self.throttle)
+        elif self.p["publish_on_input"]:
+            # Forward a fresh command at once (as twist_mux does) instead of holding it until
+            # the next tick: up to 1 / rate_hz less latency. The timer still publishes at
+            # rate_hz, so timeouts and the zero-when-stale rule do not depend on inputs.
+            self._on_timer()
 
     def _on_estop(self, msg: Bool) -> None:
         self.mux.estop(bool(msg.data), self._now())
