@@ -17,3 +17,16 @@
     detection_range: 30.0
     publish_detections: true
     wait_for_policy: false      # also wait for the policy's first action chunk (policy stacks)
+    # Data collection (docs/bags.md): the simulator's expert (the mix driver's takeover rule)
+    # holds the joystick, publishing sensor_msgs/Joy on joy_topic; the mapping must be the mux's.
+    expert_joystick: false
+    joy_rate_hz: 20.0           # Joy messages per sim second, as a joy driver
+    joy_topic: joy
+    enable_button: 4
+    enable_turbo_button: 5
+    axis_linear: 1
+    axis_angular: 0
+    scale_linear: 0.5
+    scale_linear_turbo: 1.0
+    scale_angular: 1.0
+    scale_angular_turbo: 1.0

@@ -52,7 +52,9 @@ class SimBridge(Node):
                     clock_period=0.01, pose_rate_hz=20.0, detection_rate_hz=10.0, ready_timeout=60.0,
                     result_file="", world_frame="world", robot_frame="base_link", sensor_frame="os_sensor",
                     sensor_offset=[0.0, 0.0, 0.0], detection_range=30.0, publish_detections=True,
-                    wait_for_policy=False)
+                    wait_for_policy=False, expert_joystick=False, joy_rate_hz=20.0, joy_topic="joy",
+                    enable_button=4, enable_turbo_button=5, axis_linear=1, axis_angular=0, scale_linear=0.5,
+                    scale_linear_turbo=1.0, scale_angular=1.0, scale_angular_turbo=1.0)
         self.p = p
         scenarios = load_scenarios(p["scenarios"])
         chosen = [sc for sc in scenarios if sc.name == p["scenario"]] if p["scenario"] else scenarios[:1]
@@ -86,6 +88,18 @@ class SimBridge(Node):
         self.ticks_per_pose = max(1, int(round(1.0 / (p["pose_rate_hz"] * p["clock_period"]))))
         self.ticks_per_det = max(1, int(round(1.0 / (p["detection_rate_hz"] * p["clock_period"]))))
         self.start_tick: int | None = None
+        # Data collection: the simulator's expert plays the person with the joystick (docs/bags.md).
+        self.joystick = None
+        if p["expert_joystick"]:
+            from ratatouille.bags.expert_joy import ExpertJoystick
+            from ratatouille.mux import JoyMapping
+            from sensor_msgs.msg import Joy
+            self._joy_type = Joy
+            self.joystick = ExpertJoystick(self.episode.world, JoyMapping(**{
+                k: p[k] for k in ("enable_button", "enable_turbo_button", "axis_linear", "axis_angular",
+                                  "scale_linear", "scale_linear_turbo", "scale_angular", "scale_angular_turbo")}))
+            self.joy_pub = self.create_publisher(Joy, p["joy_topic"], SENSOR_QOS)
+            self.ticks_per_joy = max(1, int(round(1.0 / (p["joy_rate_hz"] * p["clock_period"]))))
         self.wall_start = time.monotonic()
         self._publish_path()
         self.create_timer(p["clock_period"] / p["real_time_factor"], self._on_tick)
@@ -122,16 +136,37 @@ class SimBridge(Node):
             if self.episode.done:
                 self._finish()
                 return
+            if self.joystick is not None:
+                self._expert_decides()
         if self.tick % self.ticks_per_pose == 0:
             self._publish_pose()
         if self.tick % self.ticks_per_det == 0:
             self._publish_humans()
+        if self.joystick is not None and self.tick % self.ticks_per_joy == 0:
+            self._publish_joy()
+
+    def _expert_decides(self) -> None:
+        before = self.joystick.current.override
+        d = self.joystick.decide()
+        if d.override != before:
+            self.get_logger().info(f"expert {'takes' if d.override else 'hands back'} the joystick "
+                                   f"at t={self.now_s:.2f} s")
+        self._publish_joy()           # at once: the decision is for this step
+
+    def _publish_joy(self) -> None:
+        msg = self._joy_type()
+        self._header(msg, "")
+        msg.axes = [float(a) for a in self.joystick.current.axes]
+        msg.buttons = [int(b) for b in self.joystick.current.buttons]
+        self.joy_pub.publish(msg)
 
     def _warm_up(self) -> None:
         if self.ready and self.have_policy and self.odom_pose is not None:
             self.start_tick = self.tick
             self.episode.start(self.odom_pose)
             self.get_logger().info(f"stack ready at t={self.now_s:.2f} s: episode starts")
+            if self.joystick is not None:
+                self._expert_decides()
         elif time.monotonic() - self.wall_start > self.p["ready_timeout"]:
             missing = ("fake Jackal odometry" if self.odom_pose is None else "an active mux source"
                        if not self.ready else "action chunk from the policy")
