@@ -102,8 +102,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     from .launch import add_subcommand as add_launch
     from .stack_eval import add_subcommand as add_stack_eval
+    from .perception.cli import add_subcommand as add_train_detector
     add_launch(sub)
     add_stack_eval(sub, SHIPPED_MODEL)
+    add_train_detector(sub)
     _register_optional(sub)
     return parser
 
