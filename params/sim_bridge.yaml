@@ -20,6 +20,7 @@
     # Data collection (docs/bags.md): the simulator's expert (the mix driver's takeover rule)
     # holds the joystick, publishing sensor_msgs/Joy on joy_topic; the mapping must be the mux's.
     expert_joystick: false
+    min_warmup_s: 0.0           # sim seconds the world waits at its start at least (every recorder subscription matched)
     joy_rate_hz: 20.0           # Joy messages per sim second, as a joy driver
     joy_topic: joy
     enable_button: 4

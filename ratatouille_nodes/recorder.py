@@ -57,6 +57,7 @@ class Recorder(Node):
             raise ValueError(f"image_decimation must be >= 1, got {p['image_decimation']}")
         self.decimation = {t.name: int(p["image_decimation"]) for t in images}
         self.seen = {t.name: 0 for t in images}
+        self.early: list = []
         bag = p["bag"] or f"runs/bags/rat_{datetime.now():%Y%m%d_%H%M%S}"
         self.writer = BagWriter(bag, specs + images, split_size=int(p["split_size_mb"] * 1e6),
                                 split_duration=p["split_duration_s"], flush_period=p["flush_period_s"],
@@ -75,10 +76,18 @@ class Recorder(Node):
                 self.seen[topic] += 1
                 if (self.seen[topic] - 1) % decimation:
                     return
+            if self.writer.failed:
+                return
             stamp = self.get_clock().now().nanoseconds
-            if stamp <= 0 or self.writer.failed:
-                return            # no clock yet (sim time before /clock), or stopped by an error
+            if stamp <= 0:
+                # Sim time before the first /clock: keep it (a latched path arrives now) and
+                # write it with the first clock time.
+                self.early.append((topic, bytes(data)))
+                return
             try:
+                for early_topic, early in self.early:
+                    self.writer.write(early_topic, stamp, early)
+                self.early.clear()
                 self.writer.write(topic, stamp, bytes(data))
             except BagWriteError as exc:
                 self._fail(exc)

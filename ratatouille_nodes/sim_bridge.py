@@ -52,7 +52,7 @@ class SimBridge(Node):
                     clock_period=0.01, pose_rate_hz=20.0, detection_rate_hz=10.0, ready_timeout=60.0,
                     result_file="", world_frame="world", robot_frame="base_link", sensor_frame="os_sensor",
                     sensor_offset=[0.0, 0.0, 0.0], detection_range=30.0, publish_detections=True,
-                    wait_for_policy=False, expert_joystick=False, joy_rate_hz=20.0, joy_topic="joy",
+                    wait_for_policy=False, expert_joystick=False, min_warmup_s=0.0, joy_rate_hz=20.0, joy_topic="joy",
                     enable_button=4, enable_turbo_button=5, axis_linear=1, axis_angular=0, scale_linear=0.5,
                     scale_linear_turbo=1.0, scale_angular=1.0, scale_angular_turbo=1.0)
         self.p = p
@@ -161,7 +161,7 @@ class SimBridge(Node):
         self.joy_pub.publish(msg)
 
     def _warm_up(self) -> None:
-        if self.ready and self.have_policy and self.odom_pose is not None:
+        if self.ready and self.have_policy and self.odom_pose is not None and self.now_s >= self.p["min_warmup_s"]:
             self.start_tick = self.tick
             self.episode.start(self.odom_pose)
             self.get_logger().info(f"stack ready at t={self.now_s:.2f} s: episode starts")

@@ -10,7 +10,7 @@ nodes:
     params: params/sim_bridge.yaml
     use_sim_time: false
     ends_stack: true
-    set: {expert_joystick: true}
+    set: {expert_joystick: true, min_warmup_s: 3.0}
   fake_jackal:
     module: ratatouille_nodes.fake_jackal
     params: params/fake_jackal.yaml

@@ -1,0 +1,375 @@
+"""Bags -> the demonstration dataset: the policy state rebuilt every 0.25 s, the executed chunk.
+
+:func:`extract_bag` replays a bag's inputs through :class:`ratatouille.state_assembly.StateAssembler`
+-- exactly what the state node runs, so the states come from the one builder,
+:func:`ratatouille.state.build_state` -- and pairs each state with the executed command.
+
+Rules (docs/bags.md):
+
+* Inputs are taken in bag-time order (receipt time): localised pose and tracks timed by their
+  header stamps, executed commands (mux output) by receipt, the taught path on arrival, as the
+  state node does. A pose or tracks message whose header stamp is older than the previous one
+  (out of order) is dropped and counted.
+* Ticks: when the bag holds the state node's output, its stamps are the ticks (the node's
+  timer), with the ticks it skipped (inputs stale) filled in at the same period and extended
+  before the first and after the last state; otherwise every ``dt`` from the first pose.
+* Ties: a message received within ``tie_window`` of a tick may have reached the state node
+  before or after the tick. By default it counts as before. When the bag holds the node's own
+  state for that tick and the default differs from it, the other arrival orders of those few
+  messages are tried and the one the node saw is kept (counted as ``disambiguated``): the
+  rebuilt states then equal the published ones, built here from the recorded inputs.
+* Action of the state at tick t: the executed command in force at the next tick (what the
+  next state records as the last executed command), labelled by the mux status published with
+  it: ``joystick`` -> expert (1), ``autonomous`` -> MPC (0). ``none`` or the e-stop is no
+  sample.
+* Leading samples of an episode whose robot history shows no motion (a parked robot, the
+  simulator's warm-up) are dropped.
+* Episodes split where a tick yields no state, no fresh executed command or no source, at a
+  new taught path, and at gaps (more than 1.5 ``dt`` between ticks); episodes shorter than
+  ``min_episode_samples`` are dropped.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..paths import PathPolyline
+from ..state import PolicyState
+from ..state_assembly import AssemblerConfig, StateAssembler
+from .types import typestore
+
+SOURCE_MPC, SOURCE_EXPERT = 0, 1        # as ratatouille.dataset (not imported: no torch in workers)
+
+
+class BagError(Exception):
+    """A bag that cannot be read or makes no sense; the message names the bag and the problem."""
+
+
+@dataclass(frozen=True)
+class ExtractConfig:
+    assembler: AssemblerConfig = AssemblerConfig()
+    pose_topic: str = "/vtr/odometry"
+    tracks_topic: str = "/ratatouille/tracks"
+    path_topic: str = "/vtr/loc_path"
+    command_topic: str = "platform/cmd_vel"
+    status_topic: str = "/ratatouille/mux/status"
+    state_topic: str = "/ratatouille/state"
+    world_frame: str = "world"
+    tie_window: float = 0.02
+    min_episode_samples: int = 4
+    use_recorded_ticks: bool = True
+
+
+@dataclass
+class Episode:
+    states: list
+    actions: np.ndarray
+    sources: np.ndarray
+    times: np.ndarray
+
+
+@dataclass
+class BagExtraction:
+    bag: str
+    episodes: list = field(default_factory=list)
+    duration: float = 0.0
+    ticks: int = 0
+    states: int = 0
+    recorded_states: int = 0
+    matched_states: int = 0
+    disambiguated: int = 0
+    out_of_order: int = 0
+    skipped: dict = field(default_factory=dict)
+    error: str = ""
+
+    @property
+    def samples(self) -> int:
+        return sum(len(e.states) for e in self.episodes)
+
+    @property
+    def expert_samples(self) -> int:
+        return int(sum(int(np.sum(e.sources == SOURCE_EXPERT)) for e in self.episodes))
+
+
+# ---------------------------------------------------------------- reading
+def _stamp(h) -> float:
+    return h.stamp.sec + 1e-9 * h.stamp.nanosec
+
+
+def _yaw(q) -> float:
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def state_of_msg(m) -> PolicyState:
+    """A ratatouille_msgs/PolicyState (rosbags object) as a :class:`PolicyState`."""
+    t, p, n = int(m.history_steps), int(m.path_nodes), len(m.human_len)
+    return PolicyState(path=np.asarray(m.path, np.float32).reshape(p, 4),
+                       robot_history=np.asarray(m.robot_history, np.float32).reshape(t, 2),
+                       robot_len=int(m.robot_len),
+                       command_history=np.asarray(m.command_history, np.float32).reshape(t, 2),
+                       command_len=int(m.command_len),
+                       humans=np.asarray(m.humans, np.float32).reshape(n, t, 2),
+                       human_len=np.asarray(m.human_len, np.int64))
+
+
+def _same(x, y) -> bool:
+    x, y = np.asarray(x, np.float32), np.asarray(y, np.float32)
+    return x.shape == y.shape and np.array_equal(x, y)
+
+
+def agreement(a: PolicyState | None, b: PolicyState) -> int:
+    """How many of the state's four parts (path, robot, commands, humans) are equal (float32)."""
+    if a is None:
+        return 0
+    return (int(_same(a.path, b.path))
+            + int(a.robot_len == b.robot_len and _same(a.robot_history, b.robot_history))
+            + int(a.command_len == b.command_len and _same(a.command_history, b.command_history))
+            + int(np.array_equal(a.human_len, b.human_len) and _same(a.humans, b.humans)))
+
+
+def states_equal(a: PolicyState | None, b: PolicyState) -> bool:
+    """Equal as the state message carries them (float32)."""
+    return agreement(a, b) == 4
+
+
+def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
+    """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order."""
+    from rosbags.highlevel import AnyReader
+
+    wanted = {cfg.pose_topic, cfg.tracks_topic, cfg.path_topic, cfg.command_topic, cfg.status_topic,
+              cfg.state_topic}
+    store = typestore()
+    out: dict = {t: [] for t in wanted}
+    try:
+        with AnyReader([Path(bag)], default_typestore=store) as reader:
+            conns = [c for c in reader.connections if c.topic in wanted]
+            for conn, t, raw in reader.messages(connections=conns):
+                try:
+                    msg = store.deserialize_cdr(raw, conn.msgtype)
+                except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
+                    raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
+                                   f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
+                out[conn.topic].append((t * 1e-9, msg))
+    except BagError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
+        raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+    return out
+
+
+# ---------------------------------------------------------------- events
+def _events(data: dict, cfg: ExtractConfig, result: BagExtraction) -> list:
+    """Input events ``(bag_time, kind, payload)`` sorted by bag time (stable)."""
+    ev = []
+    for t, m in data[cfg.path_topic]:
+        if m.header.frame_id and m.header.frame_id != cfg.world_frame:
+            result.skipped["path_frame"] = result.skipped.get("path_frame", 0) + 1
+            continue
+        pts = np.array([[p.pose.position.x, p.pose.position.y] for p in m.poses], dtype=np.float64)
+        ev.append((t, 0, "path", pts.reshape(-1, 2)))
+    for topic, kind in ((cfg.pose_topic, "pose"), (cfg.tracks_topic, "tracks")):
+        last = -math.inf
+        for t, m in data[topic]:
+            if m.header.frame_id and m.header.frame_id != cfg.world_frame:
+                result.skipped[f"{kind}_frame"] = result.skipped.get(f"{kind}_frame", 0) + 1
+                continue
+            s = _stamp(m.header) or t
+            if s < last:
+                result.out_of_order += 1
+                continue
+            last = s
+            if kind == "pose":
+                p = m.pose.pose
+                ev.append((t, 1, kind, (s, (p.position.x, p.position.y, _yaw(p.orientation)))))
+            else:
+                ev.append((t, 1, kind, (s, {h.id: (h.position.x, h.position.y) for h in m.humans})))
+    for i, (t, m) in enumerate(data[cfg.command_topic]):
+        tw = m.twist if hasattr(m, "twist") else m
+        stamp = _stamp(m.header) if hasattr(m, "header") else t
+        ev.append((t, 1, "command", (t, float(tw.linear.x), float(tw.angular.z), stamp)))
+    ev.sort(key=lambda e: (e[0], e[1]))
+    return ev
+
+
+class _Replay:
+    """The state node's view: the assembler, plus which command and path it last received."""
+
+    def __init__(self, cfg: AssemblerConfig):
+        self.asm = StateAssembler(cfg)
+        self.cmd = None            # (receipt, v, omega, header stamp) of the last executed command
+        self.path_id = 0
+
+    def apply(self, kind: str, payload) -> None:
+        asm = self.asm
+        try:
+            if kind == "path":
+                self.path_id += 1
+                try:
+                    asm.set_path(PathPolyline(payload))
+                except ValueError:
+                    asm.set_path(None)
+            elif kind == "pose":
+                asm.update_pose(payload[0], payload[1])
+            elif kind == "tracks":
+                asm.update_tracks(payload[0], payload[1])
+            elif kind == "command":
+                asm.update_command(payload[0], payload[1], payload[2])
+                self.cmd = payload
+        except ValueError:
+            pass                   # non-finite input: the node logs and ignores it too
+
+
+def _ticks(data: dict, events: list, cfg: ExtractConfig) -> tuple[np.ndarray, dict]:
+    """Tick times and ``{tick index: recorded state}``."""
+    dt = cfg.assembler.state.dt
+    first_t = next((e[0] for e in events if e[2] == "pose"), None)
+    if first_t is None:
+        return np.zeros(0), {}
+    last_t = events[-1][0]
+    recorded = sorted((_stamp(m.header), m) for _, m in data[cfg.state_topic]) if cfg.use_recorded_ticks else []
+    if not recorded:
+        n = int(math.floor((last_t - first_t) / dt)) + 1
+        return first_t + dt * np.arange(n), {}
+    stamps = [s for s, _ in recorded]
+    ticks = []
+    t = stamps[0]
+    while t - dt >= first_t - dt:          # the node ticked before its first state, too
+        t -= dt
+        ticks.insert(0, t)
+    for a, b in zip(stamps, stamps[1:] + [None]):
+        ticks.append(a)
+        if b is None:
+            break
+        k = int(round((b - a) / dt))
+        for j in range(1, k):               # skipped ticks: the timer runs at a fixed period
+            ticks.append(a + (b - a) * j / k)
+    t = stamps[-1]
+    while t + dt <= last_t:
+        t += dt
+        ticks.append(t)
+    ticks = np.asarray(ticks)
+    index = {round(s, 6): m for s, m in recorded}
+    rec = {i: index[round(float(t), 6)] for i, t in enumerate(ticks) if round(float(t), 6) in index}
+    return ticks, rec
+
+
+# ---------------------------------------------------------------- extraction
+def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
+    """Rebuild states and executed actions of one bag (raises :class:`BagError`)."""
+    bag = Path(bag)
+    result = BagExtraction(str(bag))
+    data = read_inputs(bag, cfg)
+    events = _events(data, cfg, result)
+    if not events:
+        raise BagError(f"{bag}: no localised pose, tracks, path or executed command in the bag "
+                       f"(topics {cfg.pose_topic}, {cfg.tracks_topic}, {cfg.path_topic}, {cfg.command_topic})")
+    result.duration = events[-1][0] - events[0][0]
+    ticks, recorded = _ticks(data, events, cfg)
+    status = {}
+    for _, m in data[cfg.status_topic]:
+        status[round(_stamp(m.header), 6)] = m
+    node = _Replay(cfg.assembler)
+    w = cfg.tie_window
+    i = 0                                   # next event
+    built: list = []                        # per tick: (state or None, fresh command or None, path id)
+    for k, t in enumerate(ticks):
+        while i < len(events) and events[i][0] <= t - w:
+            node.apply(events[i][2], events[i][3])
+            i += 1
+        j = i
+        while j < len(events) and events[j][0] <= t + w:
+            j += 1
+        amb = events[i:j]                   # may have reached the node before or after the tick
+        rec = recorded.get(k)
+        node, state, before = _tick(node, amb, t, rec)
+        if rec is not None:
+            result.recorded_states += 1
+            if state is not None and states_equal(state, state_of_msg(rec)):
+                result.matched_states += 1
+                result.disambiguated += before != [e for e in amb if e[0] < t - 1e-6]
+        cmd = node.cmd
+        fresh = cmd if cmd is not None and t - cmd[0] <= cfg.assembler.command_timeout else None
+        built.append((state, fresh, node.path_id))
+        for e in amb:                       # the rest arrive right after the tick
+            if not any(e is b for b in before):
+                node.apply(e[2], e[3])
+        i = j
+    result.ticks = len(ticks)
+    result.states = sum(b[0] is not None for b in built)
+    result.episodes = _episodes(ticks, built, status, cfg)
+    return result
+
+
+def _tick(node: _Replay, amb: list, t: float, rec) -> tuple[_Replay, PolicyState | None, list]:
+    """Assemble tick ``t``; with a recorded state, find which ambiguous arrivals the node saw.
+
+    Returns the replay after the tick, the state (or None) and the messages taken as arrived
+    before the tick.
+    """
+    default = [e for e in amb if e[0] < t - 1e-6]     # received at the tick's clock value: after it
+    if rec is None or not amb:
+        for e in default:
+            node.apply(e[2], e[3])
+        return node, node.asm.assemble(t).state, default
+    target = state_of_msg(rec)
+    kinds = sorted({e[2] for e in amb})
+    per = {kd: [e for e in amb if e[2] == kd] for kd in kinds}
+    base = [sum(1 for e in default if e[2] == kd) for kd in kinds]
+    # Per kind, how many of its ambiguous messages (in order) arrived before the tick; the
+    # default first, then the nearest alternatives.
+    options = sorted(itertools.product(*[range(len(per[kd]) + 1) for kd in kinds]),
+                     key=lambda c: sum(abs(x - y) for x, y in zip(c, base)))
+    best, best_score = None, -1
+    for counts in options[:64]:
+        chosen = {id(e) for kd, c in zip(kinds, counts) for e in per[kd][:c]}
+        before = [e for e in amb if id(e) in chosen]
+        trial = copy.deepcopy(node)
+        for e in before:
+            trial.apply(e[2], e[3])
+        state = trial.asm.assemble(t).state
+        score = agreement(state, target)
+        if score == 4:
+            return trial, state, before
+        if score > best_score:          # the closest (most parts equal) order, default first
+            best, best_score = (trial, state, before), score
+    return best
+
+
+def _episodes(ticks: np.ndarray, built: list, status: dict, cfg: ExtractConfig) -> list:
+    """Cut the ticks into episodes of (state, executed action, source)."""
+    dt = cfg.assembler.state.dt
+    episodes, cur = [], []
+
+    def close():
+        # A bag starts with the robot parked (a simulator warm-up, a robot waiting): leading
+        # samples whose whole robot history lies within 1 mm of its current pose are no demonstration.
+        while cur and np.abs(cur[0][0].robot_history[:cur[0][0].robot_len]).max(initial=0.0) < 1e-3:
+            cur.pop(0)
+        if len(cur) >= cfg.min_episode_samples:
+            episodes.append(Episode(states=[c[0] for c in cur], actions=np.array([c[1] for c in cur]),
+                                    sources=np.array([c[2] for c in cur], dtype=np.uint8),
+                                    times=np.array([c[3] for c in cur])))
+        cur.clear()
+
+    for k in range(len(ticks) - 1):
+        state, _, path_id = built[k]
+        _, nxt_cmd, nxt_path = built[k + 1]
+        src = None
+        if nxt_cmd is not None:
+            st = status.get(round(nxt_cmd[3], 6))
+            if st is not None and not st.estop:
+                src = {"joystick": SOURCE_EXPERT, "autonomous": SOURCE_MPC}.get(st.active_source)
+        ok = (state is not None and src is not None and nxt_path == path_id
+              and ticks[k + 1] - ticks[k] <= cfg.assembler.max_tick_gap_factor * dt)
+        if not ok:
+            close()
+            continue
+        cur.append((state, (nxt_cmd[1], nxt_cmd[2]), src, float(ticks[k])))
+    close()
+    return episodes
