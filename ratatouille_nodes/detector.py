@@ -1,0 +1,174 @@
+"""detector: YOLOX person detection on the Ouster images -> sensor-frame person detections.
+
+Subscribes to `/ouster/reflec_image` and `/ouster/range_image` (sensor_msgs/Image mono16,
+SensorDataQoS, destaggered, as ouster-ros publishes them) and `/ouster/metadata` (std_msgs/String
+JSON, reliable + transient local). The two images of one scan carry the same stamp; they are
+paired by stamp (within `pair_tolerance`), run through
+:class:`ratatouille.perception.detector.PersonDetector` and published as
+ratatouille_msgs/PersonDetectionArray on `/ratatouille/detections` (the images' frame, `os_sensor`;
+the images' stamp). Every frame is answered, an empty array included.
+
+Bad input never crashes the node and never produces output: a wrong encoding or size, images
+before any metadata, unparsable metadata, or an image whose partner never arrives (older than
+`pair_window` behind the newest image) gets a clear error, rate-limited to one per
+`error_period` seconds per kind.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+
+import numpy as np
+from rclpy.node import Node
+from ratatouille_msgs.msg import PersonDetection, PersonDetectionArray
+from sensor_msgs.msg import Image
+from std_msgs.msg import String
+
+from .common import LATCHED_QOS, SENSOR_QOS, declare, run_node
+
+# torch and the model load in __init__ (the import alone takes a second)
+
+
+def image_array(msg: Image, expect_hw: tuple[int, int]) -> np.ndarray:
+    """The uint16 (H, W) payload of a mono16 image; ValueError saying what is wrong."""
+    if msg.encoding != "mono16":
+        raise ValueError(f"encoding {msg.encoding!r}, expected 'mono16'")
+    h, w = int(msg.height), int(msg.width)
+    if (h, w) != tuple(expect_hw):
+        raise ValueError(f"size {h} x {w}, the metadata says {expect_hw[0]} x {expect_hw[1]}")
+    if int(msg.step) != 2 * w or len(msg.data) != 2 * w * h:
+        raise ValueError(f"step {msg.step} / {len(msg.data)} bytes do not fit {h} x {w} mono16")
+    a = np.frombuffer(bytes(msg.data), dtype=">u2" if msg.is_bigendian else "<u2").reshape(h, w)
+    return a.astype(np.uint16)
+
+
+def stamp_ns(stamp) -> int:
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+class DetectorNode(Node):
+    def __init__(self):
+        super().__init__("detector")
+        p = declare(self, checkpoint="models/yolox_nano_person.pth", model_name="", channels="",
+                    score_threshold=0.4, nms_iou=0.45, torch_threads=1,
+                    reflec_topic="/ouster/reflec_image", range_topic="/ouster/range_image",
+                    metadata_topic="/ouster/metadata", detections_topic="/ratatouille/detections",
+                    frame_id="", pair_tolerance=0.001, pair_window=0.3, error_period=2.0)
+        self.p = p
+        import torch
+
+        from ratatouille.perception.detector import PersonDetector
+        from ratatouille.perception.ouster import MetadataError, OusterMetadata
+
+        torch.set_num_threads(int(p["torch_threads"]))
+        self._metadata_cls, self._metadata_error = OusterMetadata, MetadataError
+        kwargs = {"score_threshold": p["score_threshold"], "nms_iou": p["nms_iou"]}
+        if p["channels"]:
+            kwargs["channels"] = p["channels"]
+        self.detector = PersonDetector.from_checkpoint(p["checkpoint"], p["model_name"] or None, **kwargs)
+        self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
+        self.frames = 0
+        self.pub = self.create_publisher(PersonDetectionArray, p["detections_topic"], SENSOR_QOS)
+        self.create_subscription(String, p["metadata_topic"], self._on_metadata, LATCHED_QOS)
+        self.create_subscription(Image, p["reflec_topic"], lambda m: self._on_image("reflec", m), SENSOR_QOS)
+        self.create_subscription(Image, p["range_topic"], lambda m: self._on_image("range", m), SENSOR_QOS)
+        cfg = self.detector.model.config
+        self.get_logger().info(f"YOLOX-{cfg.name} ({cfg.num_classes} classes, input '{self.detector.channels}') "
+                               f"from {p['checkpoint']}; waiting for {p['metadata_topic']}")
+
+    def _error(self, kind: str, text: str) -> None:
+        # one throttle per call site: rclpy keys throttling by the caller's location
+        log = self.get_logger()
+        period = float(self.p["error_period"])
+        if kind == "metadata":
+            log.error(text, throttle_duration_sec=period)
+        elif kind == "missing_metadata":
+            log.error(text, throttle_duration_sec=period)
+        elif kind == "image":
+            log.error(text, throttle_duration_sec=period)
+        elif kind == "unpaired":
+            log.error(text, throttle_duration_sec=period)
+        else:
+            log.error(text, throttle_duration_sec=period)
+
+    def _on_metadata(self, msg: String) -> None:
+        try:
+            meta = self._metadata_cls.from_json(msg.data)
+        except self._metadata_error as exc:
+            self._error("metadata", f"bad sensor metadata on {self.p['metadata_topic']}: {exc}; no detections "
+                                    f"until valid metadata arrives")
+            self.detector._meta = None
+            return
+        stride = max(self.detector.model.config.strides)
+        if meta.height % stride or meta.width % stride:
+            self._error("metadata", f"sensor metadata describes {meta.height} x {meta.width} images, not a multiple "
+                                    f"of the network stride {stride}; no detections")
+            self.detector._meta = None
+            return
+        self.detector.set_metadata(meta)
+        self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode})")
+
+    def _on_image(self, kind: str, msg: Image) -> None:
+        meta = self.detector.metadata
+        if meta is None:
+            self._error("missing_metadata", f"no valid sensor metadata on {self.p['metadata_topic']} yet: "
+                                            f"{kind} image dropped, no detections")
+            return
+        try:
+            arr = image_array(msg, (meta.height, meta.width))
+        except ValueError as exc:
+            self._error("image", f"{kind} image on {self.p[kind + '_topic']} rejected: {exc}")
+            return
+        t = stamp_ns(msg.header.stamp)
+        other = "range" if kind == "reflec" else "reflec"
+        tol = int(float(self.p["pair_tolerance"]) * 1e9)
+        match = next((s for s in self.pending[other] if abs(s - t) <= tol), None)
+        if match is None:
+            self.pending[kind][t] = (arr, msg.header)
+            self._prune(t)
+            return
+        other_arr, _ = self.pending[other].pop(match)
+        reflec, rng = (arr, other_arr) if kind == "reflec" else (other_arr, arr)
+        self._prune(t)
+        self._detect(reflec, rng, msg.header)
+
+    def _prune(self, newest: int) -> None:
+        window = int(float(self.p["pair_window"]) * 1e9)
+        for kind, box in self.pending.items():
+            for s in [s for s in box if newest - s > window]:
+                box.pop(s)
+                self._error("unpaired", f"unpaired {kind} image at t={s * 1e-9:.3f} s: no "
+                                        f"{'range' if kind == 'reflec' else 'reflectivity'} image with its stamp "
+                                        f"within {self.p['pair_window']} s; dropped, no detections")
+            while len(box) > 8:
+                box.popitem(last=False)
+
+    def _detect(self, reflec: np.ndarray, rng: np.ndarray, header) -> None:
+        try:
+            found = self.detector.detect(reflec, rng)
+        except ValueError as exc:
+            self._error("image", f"frame rejected: {exc}")
+            return
+        out = PersonDetectionArray()
+        out.header.stamp = header.stamp
+        out.header.frame_id = self.p["frame_id"] or header.frame_id or "os_sensor"
+        for box, score, pos in zip(found.boxes, found.scores, found.positions):
+            if not np.all(np.isfinite(pos)):
+                continue            # a box with no range support cannot be placed
+            d = PersonDetection(u_min=float(box[0]), v_min=float(box[1]), u_max=float(box[2]),
+                                v_max=float(box[3]), score=float(score))
+            d.position.x, d.position.y, d.position.z = (float(v) for v in pos)
+            out.detections.append(d)
+        self.pub.publish(out)
+        self.frames += 1
+        if self.frames == 1:
+            self.get_logger().info(f"first frame: {len(out.detections)} people "
+                                   f"({1e3 * sum(found.timing.values()):.0f} ms)")
+
+
+def main() -> int:
+    return run_node(DetectorNode)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,150 @@
+"""Ouster metadata, pixel -> 3-D against analytic geometry, the box -> position rule, the renderer."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from ratatouille.perception.ouster import (DEFAULT_LIDAR_TO_SENSOR, MetadataError, OusterMetadata, Projection,
+                                           box_position, range_image_to_metres, synthetic_os0_128)
+from ratatouille.perception.render import Renderer, Scene, SensorModel, person_cylinders, random_scene
+
+
+def _plain_meta(width=1024, beams=16, n_mm=0.0, l2s=None):
+    """Synthetic beams: altitudes -45..45, no azimuth offsets, no shifts."""
+    b2l = np.eye(4)
+    b2l[0, 3] = n_mm
+    return OusterMetadata(np.linspace(45, -45, beams), np.zeros(beams), np.zeros(beams, np.int64), width, b2l,
+                          np.eye(4) if l2s is None else l2s, f"{width}x10")
+
+
+def test_metadata_round_trip_and_errors():
+    meta = synthetic_os0_128(2048)
+    back = OusterMetadata.from_json(meta.to_json())
+    assert back.width == 2048 and back.height == 128
+    np.testing.assert_allclose(back.altitude_deg, meta.altitude_deg)
+    np.testing.assert_array_equal(back.pixel_shift_by_row, meta.pixel_shift_by_row)
+    d = json.loads(meta.to_json())
+    del d["pixel_shift_by_row"]
+    with pytest.raises(MetadataError, match="pixel_shift_by_row"):
+        OusterMetadata.from_json(json.dumps(d))
+    d = json.loads(meta.to_json())
+    d["lidar_mode"] = "fast"
+    with pytest.raises(MetadataError, match="lidar_mode"):
+        OusterMetadata.from_json(json.dumps(d))
+    d = json.loads(meta.to_json())
+    d["beam_azimuth_angles"] = d["beam_azimuth_angles"][:-1]
+    with pytest.raises(MetadataError, match="one entry per beam"):
+        OusterMetadata.from_json(json.dumps(d))
+    with pytest.raises(MetadataError, match="not JSON"):
+        OusterMetadata.from_json("{oops")
+    # nested sections as newer firmware writes them are found too
+    d = json.loads(meta.to_json())
+    d = {"beam_intrinsics": {k: d.pop(k) for k in ("beam_altitude_angles", "beam_azimuth_angles",
+                                                   "beam_to_lidar_transform")},
+         "lidar_data_format": {"pixel_shift_by_row": d.pop("pixel_shift_by_row")},
+         "config_params": {"lidar_mode": d.pop("lidar_mode")}}
+    assert OusterMetadata.from_json(json.dumps(d)).width == 2048
+
+
+def test_pixel_to_point_matches_spherical_geometry():
+    w = 1024
+    proj = Projection(_plain_meta(w))
+    alt = np.linspace(45, -45, 16)
+    for row, col, r in [(0, 0, 3.0), (5, 100, 7.5), (15, 700, 1.2), (8, 512, 20.0)]:
+        p = proj.point(row, col, r)
+        theta = 2 * math.pi * (1 - col / w)                       # encoder angle, lidar frame
+        phi = math.radians(alt[row])
+        expected = r * np.array([math.cos(theta) * math.cos(phi), math.sin(theta) * math.cos(phi), math.sin(phi)])
+        np.testing.assert_allclose(p, expected, atol=1e-9)
+
+
+def test_standard_mount_looks_forward_in_the_middle_column():
+    proj = Projection(_plain_meta(1024, beams=3, l2s=DEFAULT_LIDAR_TO_SENSOR))   # altitudes 45, 0, -45
+    np.testing.assert_allclose(proj.point(1, 512, 4.0), [4.0, 0.0, 0.03618], atol=1e-9)   # ahead
+    np.testing.assert_allclose(proj.point(1, 256, 4.0), [0.0, 4.0, 0.03618], atol=1e-9)   # left
+    np.testing.assert_allclose(proj.point(1, 768, 4.0), [0.0, -4.0, 0.03618], atol=1e-9)  # right
+    np.testing.assert_allclose(proj.point(1, 0, 4.0), [-4.0, 0.0, 0.03618], atol=1e-9)    # behind
+    up = proj.point(0, 512, 2.0)
+    assert math.degrees(math.atan2(up[2] - 0.03618, up[0])) == pytest.approx(45.0)
+
+
+def test_beam_origin_offset_and_azimuth_offsets():
+    """With beam origin radius n and azimuth offsets, the point is r - n along the beam from the
+    beam origin, which sits n from the lidar axis at the encoder angle."""
+    w, n = 1024, 0.02767
+    meta = synthetic_os0_128(w)
+    meta.lidar_to_sensor = np.eye(4)
+    proj = Projection(meta)
+    for row, col in [(0, 10), (1, 300), (66, 512), (127, 1000)]:
+        r = 5.0
+        p = proj.point(row, col, r)
+        m = (col - meta.pixel_shift_by_row[row]) % w
+        theta_e = 2 * math.pi * (1 - m / w)
+        origin = n * np.array([math.cos(theta_e), math.sin(theta_e), 0.0])
+        assert np.linalg.norm(p - origin) == pytest.approx(r - n, abs=1e-9)
+        beam_az = theta_e - math.radians(meta.azimuth_deg[row])
+        assert math.atan2(p[1] - origin[1], p[0] - origin[0]) == pytest.approx(
+            math.atan2(math.sin(beam_az), math.cos(beam_az)), abs=1e-9)
+    # destaggering aligns the rows: a column is one azimuth within the shift rounding
+    az = np.arctan2(proj.direction[..., 1], proj.direction[..., 0])
+    spread = np.abs(np.angle(np.exp(1j * (az - az[64][None, :]))))
+    assert spread.max() < 2 * math.pi / w
+
+
+def test_rendered_wall_projects_back_onto_the_wall():
+    meta = synthetic_os0_128(1024)
+    ren = Renderer(meta, SensorModel(range_noise_m=0.0, dropout=0.0))
+    wall = np.array([[5.0, -30.0, 5.0, 30.0, 4.0, 0.5, 1.0]])                 # the plane x = 5 m ahead
+    frame = ren.render(Scene(np.zeros((0, 7)), wall, np.zeros((0, 2))), np.random.default_rng(0))
+    pts = Projection(meta).points(range_image_to_metres(frame.range))
+    on_wall = np.abs(pts[..., 2] + ren.model.sensor_height) > 0.05        # not the ground
+    on_wall &= np.isfinite(pts[..., 0]) & (pts[..., 0] > 1.0)
+    assert on_wall.sum() > 1000
+    np.testing.assert_allclose(pts[on_wall, 0], 5.0, atol=0.004)            # the 4 mm range unit
+    ground = np.isfinite(pts[..., 2]) & (pts[..., 0] < 4.9)
+    np.testing.assert_allclose(pts[ground, 2], -ren.model.sensor_height, atol=0.004)
+
+
+@pytest.mark.parametrize("x, y", [(3.0, 0.5), (6.5, -2.0), (-2.0, 4.0), (9.0, 1.0)])
+def test_box_position_finds_the_body_axis_in_front_of_a_wall(x, y):
+    meta = synthetic_os0_128(1024)
+    ren = Renderer(meta)
+    rng = np.random.default_rng(3)
+    body = person_cylinders(x, y, 0.3, 0, rng, ren.ground_z, phase=1.0)
+    wall_x = np.hypot(x, y) + 1.0
+    ang = math.atan2(y, x)
+    c, s = math.cos(ang), math.sin(ang)
+    wall = np.array([[wall_x * c - 10 * s, wall_x * s + 10 * c, wall_x * c + 10 * s, wall_x * s - 10 * c,
+                      3.0, 0.4, 1.0]])
+    frame = ren.render(Scene(body, wall, np.array([[x, y]])), rng)
+    assert len(frame.boxes) == 1 and not frame.box_ignore[0]
+    p = box_position(frame.boxes[0], range_image_to_metres(frame.range), Projection(meta))
+    assert np.hypot(p[0] - x, p[1] - y) < 0.1
+
+
+def test_box_without_returns_gives_nan():
+    meta = synthetic_os0_128(1024)
+    p = box_position([10, 10, 30, 60], np.zeros((128, 1024), np.float32), Projection(meta))
+    assert np.all(np.isnan(p))
+
+
+def test_renderer_frames_are_plausible_and_seeded():
+    ren = Renderer(synthetic_os0_128(1024))
+    f1 = ren.render(random_scene(np.random.default_rng(5), ren.ground_z), np.random.default_rng(6))
+    f2 = ren.render(random_scene(np.random.default_rng(5), ren.ground_z), np.random.default_rng(6))
+    assert f1.reflec.dtype == np.uint16 and f1.range.shape == (128, 1024)
+    np.testing.assert_array_equal(f1.range, f2.range)
+    np.testing.assert_array_equal(f1.boxes, f2.boxes)
+    missing = (f1.range == 0).mean()
+    assert 0.01 < missing < 0.9                      # sky, dropouts and dark far surfaces
+    # a person far beyond range is not seen; one close by fills many rows
+    rng = np.random.default_rng(0)
+    far = ren.render(Scene(person_cylinders(80.0, 0, 0, 0, rng, ren.ground_z), np.zeros((0, 7)),
+                           np.array([[80.0, 0]])), rng)
+    assert len(far.boxes) == 0
+    near = ren.render(Scene(person_cylinders(1.5, 0, 0, 0, rng, ren.ground_z), np.zeros((0, 7)),
+                            np.array([[1.5, 0]])), rng)
+    u0, v0, u1, v1 = near.boxes[0]
+    assert v1 - v0 > 50 and 480 < (u0 + u1) / 2 < 544   # ahead = the middle columns
