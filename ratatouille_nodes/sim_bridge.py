@@ -54,7 +54,8 @@ class SimBridge(Node):
                     sensor_offset=[0.0, 0.0, 0.0], detection_range=30.0, publish_detections=True,
                     wait_for_policy=False, expert_joystick=False, min_warmup_s=0.0, joy_rate_hz=20.0, joy_topic="joy",
                     enable_button=4, enable_turbo_button=5, axis_linear=1, axis_angular=0, scale_linear=0.5,
-                    scale_linear_turbo=1.0, scale_angular=1.0, scale_angular_turbo=1.0)
+                    scale_linear_turbo=1.0, scale_angular=1.0, scale_angular_turbo=1.0,
+                    publish_images=False, image_width=1024, sensor_height=0.55, env_seed=-1)
         self.p = p
         scenarios = load_scenarios(p["scenarios"])
         chosen = [sc for sc in scenarios if sc.name == p["scenario"]] if p["scenario"] else scenarios[:1]
@@ -73,6 +74,12 @@ class SimBridge(Node):
         self.gt_pub = self.create_publisher(TrackedHumanArray, "/ratatouille/humans_gt", RELIABLE_QOS)
         self.det_pub = self.create_publisher(PersonDetectionArray, "/ratatouille/detections", SENSOR_QOS)
         self.result_pub = self.create_publisher(String, "/ratatouille/sim/episode", LATCHED_QOS)
+        # Perception mode: a simulated Ouster (images + metadata) for the detector node.
+        self.ouster = None
+        if p["publish_images"]:
+            from .ouster_sim import SimOuster
+            self.ouster = SimOuster(self, self.episode.world, p["image_width"], p["sensor_height"],
+                                    int(p["env_seed"]) if int(p["env_seed"]) >= 0 else seed, p["sensor_frame"])
         self.create_subscription(Odometry, "platform/odom", self._on_odom, SENSOR_QOS)
         self.create_subscription(MuxStatus, "/ratatouille/mux/status", self._on_status, RELIABLE_QOS)
         # With a policy in the loop, "driving" means it has acted on a state (published an
@@ -214,6 +221,8 @@ class SimBridge(Node):
             h.age = float(self.now_s)
             gt.humans.append(h)
         self.gt_pub.publish(gt)
+        if self.ouster is not None:
+            self.ouster.publish(_time_msg(self.now_s), self._sensor_pose(), pos, vel, self.now_s)
         if not self.p["publish_detections"]:
             return
         det = PersonDetectionArray()
@@ -224,6 +233,12 @@ class SimBridge(Node):
             d.position.x, d.position.y = float(x), float(y)
             det.detections.append(d)
         self.det_pub.publish(det)
+
+    def _sensor_pose(self) -> np.ndarray:
+        """World pose (x, y, yaw) of the sensor: the robot pose and the sensor_offset mount."""
+        pose, off = self._current_pose(), np.asarray(self.p["sensor_offset"], dtype=np.float64)
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        return np.array([pose[0] + c * off[0] - s * off[1], pose[1] + s * off[0] + c * off[1], pose[2] + off[2]])
 
     def _finish(self, outcome: str | None = None) -> None:
         result = asdict(self.episode.result())
