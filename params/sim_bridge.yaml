@@ -16,6 +16,10 @@
     sensor_offset: [0.0, 0.0, 0.0]   # os_sensor in base_link: x, y, yaw
     detection_range: 30.0
     publish_detections: true
+    publish_images: false       # perception mode: synthetic Ouster images + metadata for the detector node
+    image_width: 1024           # simulated OS0-128 columns (lidar_mode WIDTHx10)
+    sensor_height: 0.55         # m, the LiDAR above the ground (rendering)
+    env_seed: -1                # room / clutter / looks / noise seed (-1 = the episode seed)
     wait_for_policy: false      # also wait for the policy's first action chunk (policy stacks)
     # Data collection (docs/bags.md): the simulator's expert (the mix driver's takeover rule)
     # holds the joystick, publishing sensor_msgs/Joy on joy_topic; the mapping must be the mux's.

@@ -19,6 +19,8 @@ from pathlib import Path
 from .launch import Launcher, load_stack, stack_env
 
 DEFAULT_STACK = "params/stacks/sim_policy.yaml"
+#: ``--perception``: humans come from the detector on synthetic Ouster frames, not ground truth.
+PERCEPTION_STACK = "params/stacks/sim_policy_perception.yaml"
 DEFAULT_SCENARIOS = ("straight_s1_d0", "circle_ccw_s1_d3", "circle_cw_s2_d3")
 
 
@@ -78,6 +80,8 @@ def stack_eval_main(args) -> int:
     if missing:
         raise ValueError(f"scenarios not in {args.scenarios}: {sorted(missing)}")
     checkpoint = str(Path(args.checkpoint).resolve())
+    if getattr(args, "perception", False) and args.stack == DEFAULT_STACK:
+        args.stack = PERCEPTION_STACK
     items = episodes(chosen)
     print(f"[stack-eval] {len(items)} episodes through {args.stack} with {args.checkpoint} "
           f"(real-time factor {args.real_time_factor})", flush=True)
@@ -103,6 +107,8 @@ def add_subcommand(sub, default_checkpoint: str) -> None:
     p = sub.add_parser("stack-eval", help="the ROS node stack closed loop on simulator episodes")
     p.add_argument("--checkpoint", default=default_checkpoint, help="policy file (default: the shipped model)")
     p.add_argument("--stack", default=DEFAULT_STACK, help="stack file")
+    p.add_argument("--perception", action="store_true",
+                   help=f"perceived humans: the detector on synthetic Ouster frames ({PERCEPTION_STACK})")
     p.add_argument("--scenarios", default="suite27", help="scenario file or shipped suite")
     p.add_argument("--scenario", action="append", help="scenario name (repeatable; default: 3 of the suite)")
     p.add_argument("--episodes-per-scenario", type=int, default=1)
