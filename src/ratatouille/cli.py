@@ -4,6 +4,7 @@
 ``ratatouille presets``  list the paper's models and the schedules
 ``ratatouille info``     print a checkpoint's config and provenance
 ``ratatouille launch``   start a stack of ROS nodes as separate processes
+``ratatouille extract`` / ``collect-bags`` / ``replay``   bags (docs/bags.md)
 ``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
 ``ratatouille collect``  simulated demonstrations into a dataset
@@ -106,6 +107,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_launch(sub)
     add_stack_eval(sub, SHIPPED_MODEL)
     add_train_detector(sub)
+    from .bags.cli import add_subcommands as add_bag_commands
+    add_bag_commands(sub)
     _register_optional(sub)
     return parser
 

@@ -1,0 +1,3 @@
+"""``ratatouille replay BAG``: placeholder replaced below."""
+def add_subcommand(sub):
+    pass

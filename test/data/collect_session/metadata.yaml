@@ -1,0 +1,114 @@
+rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: mcap
+  relative_file_paths:
+  - 001_circle_cw_s1_d3_107919_0.mcap
+  duration:
+    nanoseconds: 27260000000
+  starting_time:
+    nanoseconds_since_epoch: 240000000
+  message_count: 6707
+  topics_with_message_count:
+  - topic_metadata:
+      name: /ratatouille/detections
+      type: ratatouille_msgs/msg/PersonDetectionArray
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_9593d6c51d328f9890e11e659a48a61b51e5401174c99fabf447098f930e970e
+    message_count: 274
+  - topic_metadata:
+      name: /ratatouille/tracks
+      type: ratatouille_msgs/msg/TrackedHumanArray
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_5e1ba35cb061663efed731a708ce3a2858208df3dc2c5c566e13ac36340dec80
+    message_count: 273
+  - topic_metadata:
+      name: /vtr/odometry
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 549
+  - topic_metadata:
+      name: /vtr/loc_path
+      type: nav_msgs/msg/Path
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b
+    message_count: 1
+  - topic_metadata:
+      name: joy
+      type: sensor_msgs/msg/Joy
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_0d356c79cad3401e35ffeb75a96a96e08be3ef896b8b83841d73e890989372c5
+    message_count: 647
+  - topic_metadata:
+      name: /vtr/command
+      type: geometry_msgs/msg/Twist
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a
+    message_count: 275
+  - topic_metadata:
+      name: /ratatouille/policy/cmd_vel
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
+  - topic_metadata:
+      name: /ratatouille/estop
+      type: std_msgs/msg/Bool
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_feb91e995ff9ebd09c0cb3d2aed18b11077585839fb5db80193b62d74528f6c9
+    message_count: 0
+  - topic_metadata:
+      name: platform/cmd_vel
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 1470
+  - topic_metadata:
+      name: /ratatouille/mux/status
+      type: ratatouille_msgs/msg/MuxStatus
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_f3c1dad902d288fede9521f07e00ac482429f2fe69dd02ddae8eb9624bf873cd
+    message_count: 1470
+  - topic_metadata:
+      name: platform/odom
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 1364
+  - topic_metadata:
+      name: /ratatouille/state
+      type: ratatouille_msgs/msg/PolicyState
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_1f77cbc082712b0f500574ad550ff7b49eb20a50c8b8a868b6e995ebf46eb429
+    message_count: 110
+  - topic_metadata:
+      name: /ratatouille/humans_gt
+      type: ratatouille_msgs/msg/TrackedHumanArray
+      serialization_format: cdr
+      offered_qos_profiles: []
+      type_description_hash: RIHS01_5e1ba35cb061663efed731a708ce3a2858208df3dc2c5c566e13ac36340dec80
+    message_count: 274
+  compression_format: ''
+  compression_mode: ''
+  files:
+  - path: 001_circle_cw_s1_d3_107919_0.mcap
+    starting_time:
+      nanoseconds_since_epoch: 240000000
+    duration:
+      nanoseconds: 27260000000
+    message_count: 6707
+  custom_data:
+    recorder: ratatouille_nodes.recorder
+  ros_distro: jazzy
