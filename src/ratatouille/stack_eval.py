@@ -16,7 +16,9 @@ import json
 import time
 from pathlib import Path
 
-from .launch import Launcher, load_stack, stack_env
+import shutil
+
+from .launch import Launcher, NodeSpec, load_stack, stack_env
 
 DEFAULT_STACK = "params/stacks/sim_policy.yaml"
 #: ``--perception``: humans come from the detector on synthetic Ouster frames, not ground truth.
@@ -27,8 +29,10 @@ DEFAULT_SCENARIOS = ("straight_s1_d0", "circle_ccw_s1_d3", "circle_cw_s2_d3")
 def run_stack_episodes(items, scenarios_source: str, stack_file: str = DEFAULT_STACK,
                        overrides: dict | None = None, real_time_factor: float = 1.0,
                        out_dir: str | Path = "runs/stack", timeout_s: float = 300.0,
-                       echo=None, domain: int | None = None) -> list:
+                       echo=None, domain: int | None = None, record: bool = True) -> list:
     """Run ``items`` [(Scenario, seed)] through the stack, one launch per episode.
+
+    With ``record`` a recorder node joins the stack and writes ``out_dir/bags/TAG``.
 
     Returns
     -------
@@ -49,6 +53,15 @@ def run_stack_episodes(items, scenarios_source: str, stack_file: str = DEFAULT_S
                                                       seed=int(seed), result_file=str(result_file),
                                                       real_time_factor=float(real_time_factor))
         stack = load_stack(stack_file, node_over)
+        bag = None
+        if record and not any(n.module == "ratatouille_nodes.recorder" for n in stack.nodes):
+            # A bag of the run (docs/bags.md): replayable, extractable, viewable in Foxglove.
+            bag = (out / "bags" / tag).resolve()
+            if bag.exists():
+                shutil.rmtree(bag)                  # our own output of an earlier run
+            stack.nodes.append(NodeSpec(name="recorder", module="ratatouille_nodes.recorder",
+                                        params="params/recorder.yaml", use_sim_time=True,
+                                        set={"bag": str(bag)}))
         t0 = time.perf_counter()
         launcher = Launcher(stack, stack_env(domain), log_dir=out / tag, echo=echo)
         rc = launcher.run(timeout_s)
@@ -61,7 +74,8 @@ def run_stack_episodes(items, scenarios_source: str, stack_file: str = DEFAULT_S
             res = EpisodeResult(scenario=sc.name, group=sc.group, seed=int(seed), outcome="stack_error",
                                 steps=0, time=0.0, distance=0.0, reward=0.0)
             print(f"[stack-eval] {tag}: stack failed ({launcher.message}); logs in {out / tag}", flush=True)
-        print(f"[stack-eval] {tag}: {res.outcome} in {res.time:.1f} s sim ({wall:.0f} s wall)", flush=True)
+        print(f"[stack-eval] {tag}: {res.outcome} in {res.time:.1f} s sim ({wall:.0f} s wall)"
+              + (f"; bag {bag}" if bag is not None else ""), flush=True)
         results.append(res)
     return results
 
