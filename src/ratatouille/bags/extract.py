@@ -140,14 +140,16 @@ def states_equal(a: PolicyState | None, b: PolicyState) -> bool:
 
 def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
     """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order."""
-    from rosbags.highlevel import AnyReader
+    from rosbags.rosbag2 import Reader
 
     wanted = {cfg.pose_topic, cfg.tracks_topic, cfg.path_topic, cfg.command_topic, cfg.status_topic,
               cfg.state_topic}
     store = typestore()
     out: dict = {t: [] for t in wanted}
     try:
-        with AnyReader([Path(bag)], default_typestore=store) as reader:
+        # rosbag2's Reader with the project's typestore: AnyReader would re-parse the embedded
+        # definitions of every bag, which costs more than reading a short bag.
+        with Reader(Path(bag)) as reader:
             conns = [c for c in reader.connections if c.topic in wanted]
             for conn, t, raw in reader.messages(connections=conns):
                 try:
@@ -204,6 +206,11 @@ class _Replay:
         self.asm = StateAssembler(cfg)
         self.cmd = None            # (receipt, v, omega, header stamp) of the last executed command
         self.path_id = 0
+
+    def clone(self) -> "_Replay":
+        """A copy for trying an arrival order; the taught path is immutable and shared."""
+        path = self.asm._path
+        return copy.deepcopy(self, memo={} if path is None else {id(path): path})
 
     def apply(self, kind: str, payload) -> None:
         asm = self.asm
@@ -329,7 +336,7 @@ def _tick(node: _Replay, amb: list, t: float, rec) -> tuple[_Replay, PolicyState
     for counts in options[:64]:
         chosen = {id(e) for kd, c in zip(kinds, counts) for e in per[kd][:c]}
         before = [e for e in amb if id(e) in chosen]
-        trial = copy.deepcopy(node)
+        trial = node.clone()
         for e in before:
             trial.apply(e[2], e[3])
         state = trial.asm.assemble(t).state
