@@ -106,8 +106,10 @@ def test_every_preset_trains_20_steps(preset, dataset, tmp_path):
 def test_presets_keep_paper_ratios_and_ablate_one_thing():
     paper, cpu = make_config("ratatouille", "paper"), make_config("ratatouille", "cpu")
     assert (paper.steps, paper.perturb_period, paper.perturb_decay_start) == (2_000_000, 50_000, 750_000)
-    # cpu: P long enough in absolute steps to recover from a perturbation (see presets.yaml)
-    assert cpu.steps / cpu.perturb_period == 5 and cpu.perturb_period % cpu.eval_every == 0
+    assert cpu.steps / cpu.perturb_period == 40 and cpu.perturb_decay_start / cpu.steps == 0.375
+    # cpu_p960: P long enough in absolute steps to recover from a perturbation (see presets.yaml)
+    p960 = make_config("ratatouille", "cpu_p960")
+    assert (p960.steps, p960.perturb_period, p960.lr) == (cpu.steps, 960, cpu.lr)
     assert cpu.lr == 1e-3 and cpu.best_metric == "closed_loop"   # see presets.yaml for why
     rat = make_config("ratatouille", "paper")
     assert rat.best_metric == "closed_loop" and rat.val_scenarios == "validation"

@@ -16,13 +16,26 @@ schedules:
     best_metric: closed_loop
     val_scenarios: validation
     val_episodes: 1
-  cpu:   # <= 15 minutes on the project's 2-core machine (see docs/training.md for the timing)
-    # The paper's ratios (P = steps / 40) cannot survive a 400x shorter run: what a perturbed
-    # network needs is enough absolute steps to recover. With P = 120 (the ratio) the network
-    # never recovered from a 30% perturbation and reset-to-best kept restoring the step-240
-    # network for the whole run. The cpu schedule therefore perturbs every 960 steps (5 periods;
-    # decay from step 1920) and trains at lr 1e-3, 10x the paper's, to fit in 4.8k steps.
-    # "Best" is judged every 240 steps, four times per period.
+  cpu:   # the paper's ratios in <= 15 minutes on the project's 2-core machine (docs/training.md)
+    # 2M steps squeezed into 4.8k leave only P = 120 steps to recover from each 30% perturbation;
+    # at lr 1e-4 the network never did (best stayed at step 120, validation loss flat), so the cpu
+    # schedules train 10x faster. The paper schedule keeps the paper's 1e-4.
+    lr: 0.001
+    steps: 4800
+    perturb_period: 120
+    perturb_decay_start: 1800
+    eval_every: 120
+    log_every: 40
+    checkpoint_every: 600
+    best_metric: closed_loop
+    val_scenarios: validation
+    val_episodes: 1
+  cpu_p960:   # cpu, but perturbing every 960 steps: the schedule of the sim-to-sim study
+    # Even at lr 1e-3, P = 120 steps was too short: reset-to-best restored the step-240 network
+    # for the whole run, because no perturbed network recovered within 120 steps to beat it. What
+    # a perturbed network needs is enough absolute steps, so this schedule gives up the paper's
+    # ratio P = steps / 40 for P = steps / 5 (decay from step 1920). "Best" is judged every 240
+    # steps, four times per period.
     lr: 0.001
     steps: 4800
     perturb_period: 960
