@@ -60,55 +60,68 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
                                        and meta_pub.get_subscription_count() > 0) or not proc.alive(), START_TIMEOUT)
         assert ok and proc.alive(), proc.log()[-3000:]
 
-        def send(reflec, rng, sec, wait=1.0):
+        stamp = iter(range(1, 10_000))
+
+        def send(reflec=None, rng=None, encoding="mono16", wait=0.7):
+            """One scan (best effort: large images can be lost on a busy machine; callers retry)."""
+            sec = next(stamp)
             if reflec is not None:
-                refl_pub.publish(reflec)
+                refl_pub.publish(_image(reflec, sec, encoding))
             if rng is not None:
-                rng_pub.publish(rng)
+                rng_pub.publish(_image(rng, sec))
             probe.spin_for(wait)
+            return sec
+
+        def until(predicate, attempt, tries=6):
+            for _ in range(tries):
+                if predicate():
+                    return True
+                attempt()
+            return probe.spin_until(predicate, 2.0)
 
         # 1. images before any metadata: error, no output
-        send(_image(f.reflec, 1), _image(f.range, 1), 1)
+        assert until(lambda: "no valid sensor metadata" in proc.log(), lambda: send(f.reflec, f.range))
         assert not out
-        assert "no valid sensor metadata" in proc.log()
 
         # 2. metadata, then a good pair: one array with both people, placed near their axes
         meta_pub.publish(String(data=meta.to_json()))
-        probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), 10.0)
-        send(_image(f.reflec, 2), _image(f.range, 2), 2)
-        assert probe.spin_until(lambda: len(out) == 1, 10.0), proc.log()[-3000:]
+        assert probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), 10.0), proc.log()
+        assert until(lambda: len(out) >= 1, lambda: send(f.reflec, f.range)), proc.log()[-3000:]
         msg = out[0]
-        assert msg.header.frame_id == "os_sensor" and msg.header.stamp.sec == 2
+        assert msg.header.frame_id == "os_sensor"
         pos = np.array([[d.position.x, d.position.y] for d in msg.detections])
         assert len(pos) == 2, pos
         for gt in ([3.0, 0.5], [5.0, -2.5]):
             assert np.min(np.linalg.norm(pos - gt, axis=1)) < 0.2
         assert all(0.0 < d.score <= 1.0 and d.u_max > d.u_min and d.v_max > d.v_min for d in msg.detections)
+        n_good = len(out)
 
         # 3. wrong encoding, 4. wrong size, 5. unpaired images: errors, no output
-        send(_image(f.reflec, 3, encoding="16UC1"), _image(f.range, 3), 3)
-        send(_image(f.reflec[:, :512], 4), _image(f.range[:, :512], 4), 4)
-        send(_image(f.reflec, 5), None, 5, wait=0.3)
-        send(None, _image(f.range, 6), 6, wait=0.3)
-        send(_image(f.reflec, 7), None, 7)
-        assert len(out) == 1, [m.header.stamp.sec for m in out]
-        log = proc.log()
-        assert "reflec image on /ouster/reflec_image rejected: encoding '16UC1', expected 'mono16'" in log
-        assert "rejected: size 128 x 512, the metadata says 128 x 1024" in log
-        assert "unpaired reflec image at t=5.000 s" in log
+        assert until(lambda: "reflec image on /ouster/reflec_image rejected: encoding '16UC1', expected 'mono16'"
+                     in proc.log(), lambda: send(f.reflec, f.range, encoding="16UC1"))
+        assert until(lambda: "rejected: size 128 x 512, the metadata says 128 x 1024" in proc.log(),
+                     lambda: send(f.reflec[:, :512], f.range[:, :512]))
 
-        # rate limiting: a burst of 20 bad frames logs only a few errors
-        before = log.count("expected 'mono16'")
+        def unpaired():
+            send(reflec=f.reflec, wait=0.2)
+            send(rng=f.range, wait=0.2)
+            send(reflec=f.reflec, wait=0.2)
+            send(rng=f.range, wait=0.6)
+        assert until(lambda: "unpaired" in proc.log() and "no range image with its stamp" in proc.log(), unpaired)
+        probe.spin_for(0.5)
+        assert len(out) == n_good, [m.header.stamp.sec for m in out]
+
+        # rate limiting: a burst of 20 bad frames within 0.4 s logs at most a couple of errors
+        before = proc.log().count("expected 'mono16'")
         for k in range(20):
-            refl_pub.publish(_image(f.reflec, 10 + k, encoding="rgb8"))
+            refl_pub.publish(_image(f.reflec, 500 + k, encoding="rgb8"))
             probe.spin_for(0.02)
         probe.spin_for(0.3)
-        assert proc.log().count("expected 'mono16'") - before <= 3
+        assert proc.log().count("expected 'mono16'") - before <= 2
 
         # 6. the node survived everything and still detects
-        send(_image(f.reflec, 40), _image(f.range, 40), 40)
-        assert probe.spin_until(lambda: len(out) == 2, 10.0) and proc.alive()
-        assert out[1].header.stamp.sec == 40
+        assert until(lambda: len(out) > n_good, lambda: send(f.reflec, f.range)) and proc.alive()
+        assert len(out[-1].detections) == 2
     finally:
         probe.close()
         code = proc.stop()

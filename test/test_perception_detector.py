@@ -1,0 +1,93 @@
+"""The shipped detector on held-out synthetic frames: AP50 for people within 10 m, and tracks
+from its detections (through the tracker of the node stack) within 0.2 m of the truth."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from ratatouille.perception.detector import PersonDetector
+from ratatouille.perception.metrics import average_precision, evaluate_detections, match_frame
+from ratatouille.perception.render import world_scene_for
+from ratatouille.perception.synth_data import make_frames, make_renderer
+from ratatouille.sim.scenarios import load_scenarios
+from ratatouille.sim.world import World
+from ratatouille.tracking import HumanTracker, TrackerConfig
+
+from ros_harness import ROOT
+
+MODEL = ROOT / "models" / "yolox_nano_person.pth"
+HELD_OUT_SEED = 7          # synth_data: training uses set 1, the model card set 9
+
+
+@pytest.fixture(scope="module")
+def detector():
+    if not MODEL.exists():
+        pytest.skip("needs the shipped detector model")
+    torch.set_num_threads(2)
+    det = PersonDetector.from_checkpoint(MODEL, score_threshold=0.01)
+    return det
+
+
+def test_ap_metric_on_known_cases():
+    gt = np.array([[0, 0, 10, 10], [20, 0, 30, 10]], dtype=float)
+    counted = np.array([True, False])
+    out, taken = match_frame(np.array([[0, 0, 10, 10], [20, 0, 30, 10], [50, 0, 60, 10]]),
+                             np.array([0.9, 0.8, 0.7]), gt, counted)
+    assert out.tolist() == [1, -1, 0] and taken.tolist() == [True, True]
+    assert average_precision(np.array([0.9, 0.7]), np.array([1, 0]), 1) == pytest.approx(1.0)
+    assert average_precision(np.array([0.9, 0.7]), np.array([0, 1]), 1) == pytest.approx(0.5)
+    assert average_precision(np.array([0.9]), np.array([1]), 2) == pytest.approx(0.5)
+
+
+def test_ap50_on_held_out_frames(detector):
+    renderer = make_renderer(1024)
+    frames = make_frames(HELD_OUT_SEED, 24, renderer)
+    detector.set_metadata(renderer.meta)
+    dets = []
+    for f in frames:
+        out = detector.detect(f.reflec, f.range)
+        dets.append((out.boxes, out.scores))
+    res = evaluate_detections(frames, dets, max_range=10.0)
+    assert res["people"] >= 40
+    assert res["ap50"] >= 0.9, res
+
+
+def test_tracks_from_detections_follow_the_people(detector):
+    """A held-out simulator episode at 10 Hz: the robot creeps along the path while people walk."""
+    sc = next(s for s in load_scenarios("suite27") if s.name == "straight_s1_d6")
+    world = World(sc, HELD_OUT_SEED * 100_000 + 99_999)
+    renderer = make_renderer(1024)
+    scene_of = world_scene_for(world, env_seed=HELD_OUT_SEED * 100_000 + 99_998, ground_z=renderer.ground_z)
+    detector.set_metadata(renderer.meta)
+    detector.score_threshold = 0.4                        # the node's default
+    tracker = HumanTracker(TrackerConfig())
+    rng = np.random.default_rng(HELD_OUT_SEED)
+    states = [(world.pose.copy(), world.pos.copy())]
+    errors = []
+    dt = world.cfg.dt
+    for j in range(70):                                    # 7 s of 10 Hz frames
+        t = 0.1 * j
+        k = int(t / dt + 1e-9)
+        while len(states) < k + 2:                         # world states around t (0.25 s steps)
+            world.step((0.2, 0.0))
+            assert not world.done
+            states.append((world.pose.copy(), world.pos.copy()))
+        frac = (t - k * dt) / dt
+        pose = states[k][0] + frac * (states[k + 1][0] - states[k][0])
+        pos = states[k][1] + frac * (states[k + 1][1] - states[k][1])
+        vel = (states[k + 1][1] - states[k][1]) / dt
+        frame = renderer.render(scene_of.scene(pose, pos, vel, t), rng)
+        out = detector.detect(frame.reflec, frame.range)
+        found = tracker.step(t, out.positions[np.all(np.isfinite(out.positions), axis=1)], pose)
+        if j < 15:                                         # tracks are confirmed and settled first
+            continue
+        tracks = np.array([tr.position for tr in found.tracks]).reshape(-1, 2)
+        for i in set(frame.box_person[~frame.box_ignore].tolist()):   # people the sensor sees
+            if np.hypot(*(pos[i] - pose[:2])) > 8.0:
+                continue
+            errors.append(np.min(np.linalg.norm(tracks - pos[i], axis=1)) if len(tracks) else np.inf)
+    errors = np.asarray(errors)
+    assert len(errors) > 100
+    assert np.percentile(errors, 90) < 0.2, (np.percentile(errors, [50, 90, 99]), len(errors))
