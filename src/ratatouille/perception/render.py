@@ -210,6 +210,7 @@ class Renderer:
         # Columns are sorted by decreasing azimuth around the circle; the worst per-row azimuth
         # error of the destaggered columns bounds how wide a cylinder's column band must be.
         row_az = np.arctan2(self.d[..., 1], self.d[..., 0])
+        self._ground = None
         self.az_slack = float(np.max(np.abs(np.angle(np.exp(1j * (row_az - az[None, :])))))) + 2 * np.pi / meta.width
 
     @property
@@ -225,26 +226,26 @@ class Renderer:
         half = math.asin(min(1.0, radius / dist)) + self.az_slack
         # column of azimuth a: the image goes from behind (col 0) through left, front, right.
         width_cols = int(math.ceil(half / (2 * np.pi) * w)) + 1
-        c0 = int(round(np.argmin(np.abs(np.angle(np.exp(1j * (self.col_az - centre))))))) if False else \
-            int(round((np.pi - centre) / (2 * np.pi) * w))
+        c0 = int(round((np.pi - centre) / (2 * np.pi) * w))
         return np.mod(np.arange(c0 - width_cols, c0 + width_cols + 1), w)
 
     def render(self, scene: Scene, rng: np.random.Generator) -> Frame:
         """Ray-cast ``scene``; ``rng`` draws the sensor noise."""
         h, w = self.meta.height, self.meta.width
         o, d = self.o, self.d
-        t_best = np.full((h, w), np.inf, dtype=np.float32)
-        albedo = np.zeros((h, w), dtype=np.float32)
         owner = np.full((h, w), -1, dtype=np.int32)
         gz = np.float32(self.ground_z)
 
-        # ground plane
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (gz - o[..., 2]) / d[..., 2]
-        hit = (d[..., 2] < -1e-6) & (t > 0)
-        t_best = np.where(hit, t, t_best)
-        px, py = o[..., 0] + t * d[..., 0], o[..., 1] + t * d[..., 1]
-        albedo = np.where(hit, scene.ground_albedo * (1.0 + 0.25 * np.sin(1.7 * px) * np.sin(1.3 * py)), albedo)
+        # ground plane: fixed relative to the sensor, so its hits are computed once
+        if self._ground is None:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = (gz - o[..., 2]) / d[..., 2]
+            hit = (d[..., 2] < -1e-6) & (t > 0)
+            px, py = o[..., 0] + t * d[..., 0], o[..., 1] + t * d[..., 1]
+            self._ground = (np.where(hit, t, np.inf).astype(np.float32),
+                            np.where(hit, 1.0 + 0.25 * np.sin(1.7 * px) * np.sin(1.3 * py), 0.0).astype(np.float32))
+        t_best = self._ground[0].copy()
+        albedo = np.float32(scene.ground_albedo) * self._ground[1]
 
         # walls: vertical segments
         for x0, y0, x1, y1, height, alb, period in scene.walls:
