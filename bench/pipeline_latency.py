@@ -15,6 +15,8 @@ and reports, over the run, p50/p99 of
   (what the robot receives); includes waiting for the tracker (10 Hz), state
   (4 Hz) and mux (20 Hz) ticks, which the fixed-rate design bounds by design;
 * ``processing``: state stamp -> policy command arrival (network + inference);
+* ``state_tick_to_output``: state stamp -> the mux output carrying its command (everything
+  after the fixed-rate sampling wait);
 * per stage: detection -> tracks, tracks -> state, state -> policy command,
   policy command -> mux output.
 
@@ -139,7 +141,7 @@ def main() -> None:
     policy = sorted(t for t, _ in arrivals["policy"])
     mux = sorted(t for t, _ in arrivals["mux"])
     det_stamps.sort()
-    e2e, processing, stage_dt, stage_ts, stage_sp, stage_pm = [], [], [], [], [], []
+    e2e, tick_out, processing, stage_dt, stage_ts, stage_sp, stage_pm = [], [], [], [], [], [], []
     for t_arrive, chunk in arrivals["chunk"]:
         s = _stamp(chunk)                                    # the state's stamp
         i = bisect.bisect_right(tracks, s) - 1
@@ -159,6 +161,7 @@ def main() -> None:
             continue
         out = mux[m]
         e2e.append(out - d)
+        tick_out.append(out - s)
         processing.append(pc - s)
         stage_dt.append(tr - d)
         stage_ts.append(s - tr)
@@ -166,11 +169,13 @@ def main() -> None:
         stage_pm.append(out - pc)
     summary = {"bench": "pipeline_latency", "quick": args.quick, "seconds": duration,
                "end_to_end": pct(e2e), "processing": pct(processing),
+               "state_tick_to_output": pct(tick_out),
                "stages": {"detection_to_tracks": pct(stage_dt), "tracks_to_state": pct(stage_ts),
                           "state_to_policy_command": pct(stage_sp), "policy_command_to_mux_output": pct(stage_pm)},
                "goal_p99_le_30ms": bool(e2e) and float(np.percentile(1e3 * np.asarray(e2e), 99)) <= 30.0}
     print(f"{len(e2e)} traced commands over {duration:.0f} s")
     for name, val in [("end to end", summary["end_to_end"]), ("processing", summary["processing"]),
+                      ("state tick to output", summary["state_tick_to_output"]),
                       *summary["stages"].items()]:
         if val.get("n"):
             print(f"  {name:30s} p50 {val['p50_ms']:7.1f} ms   p99 {val['p99_ms']:7.1f} ms")
