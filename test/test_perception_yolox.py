@@ -82,3 +82,33 @@ def test_postprocess_threshold_and_nms():
     person = postprocess(pred, score_threshold=0.3, classes=(0,))
     assert person.classes.tolist() == [0, 0]
     assert len(postprocess(pred[:0])) == 0
+
+
+def test_simota_assigns_cells_of_each_box_and_loss_falls_when_fitting():
+    from ratatouille.perception.yolox.loss import simota_assign, yolox_loss
+
+    model = YOLOX(yolox_config("nano", num_classes=1))
+    x = torch.rand(2, 3, 64, 128) * 255   # small: the default suite stays fast
+    targets = [torch.tensor([[0, 40.0, 30.0, 20.0, 40.0], [0, 100.0, 32.0, 12.0, 30.0]]), torch.zeros((0, 5))]
+    levels = model.raw_levels(x)
+    shapes = [lv.shape[-2:] for lv in levels]
+    flat = model.flatten(levels)
+    boxes = model.decode_boxes(flat, shapes)
+    cells, strides = model.grids(shapes, flat.device, flat.dtype)
+    centres = (cells + 0.5) * strides
+    fg, matched, ious = simota_assign(boxes[0].detach(), flat[0, :, 4].detach(), flat[0, :, 5:].detach(), centres,
+                                      strides[:, 0], targets[0][:, 1:5], targets[0][:, 0].long(), 1)
+    assert fg.sum() == len(matched) == len(ious) and set(matched.tolist()) == {0, 1}
+    c = centres[fg]
+    gt = targets[0][matched, 1:5]
+    assert torch.all((c - gt[:, :2]).abs() <= gt[:, 2:] / 2 + 2.5 * strides[fg])   # in the box or centre region
+    # a few optimiser steps on one batch reduce the loss (the loss is differentiable end to end)
+    opt = torch.optim.AdamW(model.parameters(), 2e-3)
+    first = None
+    for _ in range(4):
+        loss = yolox_loss(model, model.raw_levels(x), targets)
+        opt.zero_grad()
+        loss["total"].backward()
+        opt.step()
+        first = first if first is not None else float(loss["total"])
+    assert float(loss["total"]) < first
