@@ -23,3 +23,4 @@ class DetectorTrainConfig:
     val_seed: int = 8
     eval_every: int = 300
     threads: int = 2
+    init: str = ""                  # start from this checkpoint's weights (fine-tuning / continuing)

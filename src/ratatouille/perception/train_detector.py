@@ -32,7 +32,7 @@ from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
 from .synth_data import make_frames, make_renderer
 from .train_config import DetectorTrainConfig
-from .yolox import YOLOX, postprocess, save_checkpoint, yolox_config
+from .yolox import YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
 from .yolox.loss import yolox_loss
 
 
@@ -134,6 +134,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     n_people = int(sum((~f.box_ignore).sum() for f in train_frames))
 
     model = YOLOX(yolox_config(cfg.model, num_classes=1))
+    if cfg.init:
+        model.load_state_dict(load_checkpoint(cfg.init)[0].state_dict())
     ema = EMA(model, cfg.ema_decay)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / cfg.warmup) * 0.5 *
