@@ -79,11 +79,11 @@ def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:
         subprocess.run(["git", "commit", "-q", "-m", message, "--", *paths], cwd=ROOT, check=False)
 
 
-def train_run(run: dict, schedule: str, data: Path) -> Path:
+def train_run(run: dict, schedule: str, data: Path, threads: int) -> Path:
     out = WORK / run["name"]
     cmd = [sys.executable, "-m", "ratatouille.cli", "train", "--data", str(data), "--out", str(out),
            "--preset", run["preset"], "--schedule", run.get("schedule", schedule), "--seed", str(run["seed"]),
-           "--no-progress"]
+           "--threads", str(threads), "--no-progress"]
     print(f"[study] training {run['name']}: {' '.join(cmd[3:])}", flush=True)
     subprocess.run(cmd, cwd=ROOT, check=True)
     return out
@@ -116,6 +116,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", nargs="*", help="run only these runs (by name)")
     ap.add_argument("--max-runs", type=int, default=None, help="stop after this many new runs")
     ap.add_argument("--workers", type=int, default=2, help="simulator worker processes")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="torch threads for training (1: robust on a shared machine)")
     ap.add_argument("--commit", action="store_true", help="git-commit each result file as it lands")
     ap.add_argument("--list", action="store_true", help="show which runs are done and stop")
     args = ap.parse_args(argv)
@@ -135,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.max_runs is not None and new >= args.max_runs:
             break
         data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
-        out = train_run(run, study["schedule"], data)
+        out = train_run(run, study["schedule"], data, args.threads)
         doc = evaluate_run(run, out, study["evaluation"]["scenarios"], args.workers)
         write_result(result_file, doc, args.commit, f"study: {run['name']} result")
         o = doc["overall"]

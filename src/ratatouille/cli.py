@@ -36,6 +36,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.horizon is not None:
         overrides["policy"] = {"horizon": args.horizon}
     cfg = make_config(args.preset, args.schedule, **overrides)
+    if args.threads:
+        import torch
+        # On a busy machine one thread is many times faster than two: OpenMP threads that
+        # wait for each other at every op lose far more than the second core gives.
+        torch.set_num_threads(args.threads)
     evaluator = None
     if cfg.best_metric == "closed_loop":
         from .sim.evaluate import make_closed_loop_evaluator
@@ -80,7 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--data", required=True, help="dataset .npz (see ratatouille.dataset)")
     p.add_argument("--out", required=True, help="run directory")
     p.add_argument("--preset", default="ratatouille", help="model preset (ratatouille presets)")
-    p.add_argument("--schedule", default="cpu", help="paper | cpu | smoke")
+    p.add_argument("--schedule", default="cpu", help="paper | cpu | cpu_p960 | smoke")
     p.add_argument("--steps", type=int)
     p.add_argument("--batch-size", type=int)
     p.add_argument("--seed", type=int)
@@ -91,6 +96,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--val-episodes", type=int, help="episodes per validation scenario")
     p.add_argument("--stop-at-step", type=int, help="pause at this step (resume later)")
     p.add_argument("--no-resume", action="store_true", help="ignore an existing last.pt")
+    p.add_argument("--threads", type=int, help="torch threads per process (default: torch's choice)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_train)
 
