@@ -10,7 +10,7 @@
     timing: stamp               # stamp: stamped messages at their header stamp (<= receipt); receipt: as ros2 bag play
     clock_step: 0.01            # s of sim time between /clock messages (the simulator's clock period)
     real_time_factor: 1.0       # sim seconds per wall second
-    settle_s: 0.003             # wall s between a /clock and the messages of that time (nodes take the time first)
+    settle_s: 0.003             # wall s between a /clock and the messages of that time, and between topics
     lead_in_s: 0.5              # s of clock before the first message
     tail_s: 1.0                 # s of clock after the last message, then exit 0 (ends the stack)
     start_s: 0.0                # play from this far into the bag (s after its first input message)

@@ -5,7 +5,8 @@ typestore and gives the clock schedule (every ``clock_step`` plus every message'
 This node waits until the stack is in the graph (``wait_for``: ``topic:subscriber count``),
 then, paced at ``real_time_factor``, for each step publishes ``/clock``, waits ``settle_s`` wall
 seconds so the nodes (all on ``use_sim_time``) take the new time first, and publishes the
-messages of that time. Messages go out as the recorded CDR bytes, so stamps and payloads are
+messages of that time in bag order, again ``settle_s`` apart where the topic changes (a node
+serves its ready subscriptions in its own order). Messages go out as the recorded CDR bytes, so stamps and payloads are
 bit-identical to the session's; QoS per topic as the recorder's table
 (:mod:`ratatouille.bags.topics`). It exits 0 after ``tail_s`` of clock past the last message
 (``ends_stack`` in a stack file), 1 when the bag cannot be played or the stack never appears.
@@ -107,20 +108,29 @@ class BagPlayer(Node):
         rtf, settle = self.p["real_time_factor"], self.p["settle_s"]
         t_first = self.steps[0].time
         wall0 = time.monotonic()
-        late = 0.0
+        due, previous_t, late = wall0, t_first, 0.0
         for step in self.steps:
-            delay = wall0 + (step.time - t_first) / rtf - time.monotonic()
+            due += (step.time - previous_t) / rtf
+            previous_t = step.time
+            delay = due - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
             else:
-                late = max(late, -delay)
+                # Behind (a loaded machine): go on at the normal pace from now rather than
+                # burst the missed steps, which would hand the nodes clock jumps.
+                late += -delay
+                due = time.monotonic()
             self.clock_pub.publish(_time_msg(step.time))
-            if step.messages:
-                time.sleep(settle)
-                for m in step.messages:
-                    self.pubs[m.topic].publish(m.raw)
+            previous = "/clock"
+            for m in step.messages:
+                if m.topic != previous:
+                    # A node takes ready subscriptions in its own order, not in bag order: give
+                    # it time to take the clock, and each topic, before the next topic arrives.
+                    time.sleep(settle)
+                    previous = m.topic
+                self.pubs[m.topic].publish(m.raw)
         self.get_logger().info(f"played {self.count} messages, bag time {t_first:.2f}-{self.steps[-1].time:.2f} s "
-                               f"in {time.monotonic() - wall0:.1f} s wall (at most {late:.3f} s behind schedule)")
+                               f"in {time.monotonic() - wall0:.1f} s wall ({late:.2f} s of it behind schedule)")
 
 
 def main(argv=None) -> int:

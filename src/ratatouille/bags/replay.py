@@ -217,7 +217,7 @@ def commands_of(messages, topic: str = COMMAND_TOPIC) -> np.ndarray:
 class CommandComparison:
     """How a replay's commands compare with the recorded ones (see :func:`compare_commands`)."""
 
-    count: int                 # recorded commands compared
+    count: int                 # recorded commands compared (held at least min_duration)
     replayed: int              # replayed commands compared
     matched: int               # recorded commands the replay gave within the window
     replay_matched: int        # replayed commands the recording has within the window
@@ -254,18 +254,48 @@ def _closest(ref: np.ndarray, rows: np.ndarray, window: float, tol: float) -> tu
     return d, ok
 
 
+def held_commands(rows: np.ndarray, min_duration: float = 0.0) -> np.ndarray:
+    """The commands that stayed in force at least ``min_duration`` s, in stamp order.
+
+    Rows in publication order (the recorder receives one publisher's messages in order). With
+    ``min_duration`` 0 this is the last command of each stamp: one superseded at its own clock
+    instant lasted no time. Which of two inputs at (nearly) the same instant the mux takes first
+    is its executor's choice, in the session and in the replay alike, and the loser's command
+    lasts until the winner's is processed: a comparison over commands held for one clock step
+    (10 ms, at most one platform step) ignores those transients and nothing that moves the robot.
+    """
+    rows = np.asarray(rows, np.float64).reshape(-1, 3)
+    order = np.argsort(rows[:, 0], kind="stable")
+    rows = rows[order]
+    stamps = np.round(rows[:, 0], 9)
+    keep = np.ones(len(rows), dtype=bool)
+    keep[:-1] = stamps[1:] - stamps[:-1] >= max(min_duration, 1e-9) - 1e-9
+    return rows[keep]
+
+
+def recorder_lag(messages, t_from: float = -math.inf) -> float:
+    """Longest receipt-minus-stamp of the bag's stamped messages after ``t_from``, s.
+
+    The recorder's receipt is the only time a bag gives an unstamped input (``/vtr/command``),
+    so this bounds how far from the mux's receipt the bag may place one.
+    """
+    lags = [m.time - s for m in messages if m.time >= t_from and (s := stamp_of(m.msg)) is not None
+            and s <= m.time]
+    return max(lags, default=0.0)
+
+
 def compare_commands(recorded: np.ndarray, replayed: np.ndarray, t_from: float, t_to: float | None = None,
-                     window: float = 0.05, tol: float = 1e-9) -> CommandComparison:
+                     window: float = 0.05, tol: float = 1e-9, min_duration: float = 0.01) -> CommandComparison:
     """Compare command rows ``(stamp, v, omega)`` of the recording and the replay in [t_from, t_to].
 
-    A recorded command is *matched* when the replay commanded the same (v, omega), within
-    ``tol``, at a stamp within ``window`` of its own; a replayed command likewise against the
-    recording, so that a replay which adds commands the session never gave fails too.
-    ``same_stamp`` counts recorded commands equal to the replay's last command stamped at or
-    before theirs (the share that needed no window).
+    Both sides are first reduced to the commands held at least ``min_duration``
+    (:func:`held_commands`). A recorded command is
+    *matched* when the replay commanded the same (v, omega), within ``tol``, at a stamp within
+    ``window`` of its own; a replayed command likewise against the recording, so that a replay
+    which adds commands the session never gave fails too. ``same_stamp`` counts recorded
+    commands equal to the replay's command in force at their stamp (no window needed).
     """
-    recorded = np.asarray(recorded, np.float64).reshape(-1, 3)
-    replayed = np.asarray(replayed, np.float64).reshape(-1, 3)
+    recorded, replayed = held_commands(recorded, min_duration), held_commands(replayed, min_duration)
     recorded = recorded[np.argsort(recorded[:, 0], kind="stable")]
     replayed = replayed[np.argsort(replayed[:, 0], kind="stable")]
     if t_to is None:

@@ -9,6 +9,7 @@ replayed commands and odometry with the recorded ones (:mod:`ratatouille.bags.re
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -19,7 +20,7 @@ import yaml
 from .extract import BagError
 from .replay import (COMMAND_TOPIC, MUX_INPUTS, ODOM_TOPIC, STATUS_TOPIC, CommandComparison,
                      OdometryComparison, autonomous_source, bag_topics, commands_of, compare_commands,
-                     compare_odometry, comparison_start, poses_of, read_messages)
+                     compare_odometry, comparison_start, poses_of, read_messages, recorder_lag)
 
 OUTPUTS = (COMMAND_TOPIC, STATUS_TOPIC, ODOM_TOPIC)
 #: m over 1 s of motion. Equal commands may reach the platform up to the comparison window
@@ -89,7 +90,7 @@ def _mux_timeout(params_file: Path) -> float:
 
 def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | None = None,
                real_time_factor: float = 1.0, timing: str = "stamp", start_s: float = 0.0,
-               duration_s: float = 0.0, window: float = 0.05, echo=None, timeout: float | None = None) -> ReplayReport:
+               duration_s: float = 0.0, window: float | None = None, echo=None, timeout: float | None = None) -> ReplayReport:
     """Replay ``bag`` against the stack, record its outputs under ``out``, compare.
 
     Raises
@@ -139,6 +140,8 @@ def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | No
     if not replay_bag_dir.exists():
         raise BagError(f"{bag}: the replay recorded nothing ({replay_bag_dir} missing); logs in {out / 'logs'}")
     replayed = read_messages(replay_bag_dir, OUTPUTS)
+    if window is None:
+        window = default_window(recorded, t_from)
     commands = compare_commands(commands_of(recorded), commands_of(replayed), t_from, t_to, window=window)
     odometry = None
     rep_odom = poses_of(replayed)
@@ -147,11 +150,22 @@ def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | No
     return ReplayReport(str(bag), str(replay_bag_dir), auto, commands, odometry)
 
 
+def default_window(recorded, t_from: float, clock_step: float = 0.01) -> float:
+    """The comparison window: the recorder's longest lag in the bag plus a clock step, >= 50 ms.
+
+    The bag places each unstamped input at the recorder's receipt, which trails the mux's by up
+    to the recorder's lag (measured on the stamped topics); one clock step more covers which
+    side of a tick the replayed mux takes it. 50 ms (one mux period) at least.
+    """
+    return max(0.05, math.ceil((recorder_lag(recorded, t_from) + clock_step) / clock_step - 1e-6) * clock_step)
+
+
 def replay_main(args) -> int:
     out = Path(args.out or f"runs/replay/{Path(args.bag).name}_{time.strftime('%Y%m%d_%H%M%S')}")
     try:
         report = replay_bag(args.bag, out, args.stack, args.domain, args.real_time_factor, args.timing,
-                            args.start, args.duration, args.window / 1e3, echo=sys.stdout if args.verbose else None)
+                            args.start, args.duration, None if args.window is None else args.window / 1e3,
+                            echo=sys.stdout if args.verbose else None)
     except (BagError, ValueError) as exc:
         print(f"ERROR {exc}", file=sys.stderr)
         return 1
@@ -171,8 +185,8 @@ def add_subcommand(sub) -> None:
                    help="play stamped messages at their header stamp (default) or everything at receipt")
     p.add_argument("--start", type=float, default=0.0, help="s into the bag to start")
     p.add_argument("--duration", type=float, default=0.0, help="s to play (0 = to the end)")
-    p.add_argument("--window", type=float, default=50.0, help="ms: a recorded command matches a replayed one "
-                   "with the same value this close in time")
+    p.add_argument("--window", type=float, help="ms: a recorded command matches a replayed one with the same "
+                   "value this close in time (default: the recorder's longest lag in the bag + 10 ms, >= 50 ms)")
     p.add_argument("--domain", type=int, help="ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID or a random one)")
     p.add_argument("--verbose", action="store_true", help="show the nodes' output")
     p.set_defaults(func=replay_main)
