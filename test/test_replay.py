@@ -187,7 +187,7 @@ def test_ci_bag_inputs_through_the_mux_give_the_recorded_commands():
     window = default_window(msgs, t_from)
     assert window == pytest.approx(0.1)
     c = compare_commands(recorded, _mux_on_schedule(inputs, MuxConfig(), timing), t_from, window=window)
-    assert c.count > 700 and c.ok, c
+    assert c.count > 500 and c.ok, c
     assert c.max_dv == 0.0 and c.max_domega == 0.0
     # Not a tautology: a mux with another turbo scale (the expert drives in turbo) differs.
     other = MuxConfig(joy=JoyMapping(scale_linear_turbo=0.9))
@@ -269,10 +269,14 @@ def test_ci_bag_replays_whole_against_the_fake_jackal(tmp_path):
 def test_ci_bag_at_receipt_times_adds_a_transient():
     # Why the player defaults to header stamps: at the recorder's receipt times the expert's
     # 10.00 s takeover plays 10 ms late, so the MPC command of 10.00 s holds for one clock step,
-    # which the session's mux never commanded. Every recorded command is still given.
+    # which the session's mux never commanded (the DDS replay at stamps meets the same when the
+    # mux takes the takeover after the next clock step). Every recorded command is still given.
     msgs = read_messages(DATA_BAG, MUX_INPUTS + (COMMAND_TOPIC,))
     inputs = [m for m in msgs if m.topic in MUX_INPUTS]
     t_from = comparison_start(inputs, MUX_INPUTS, 0.5)
     replayed = _mux_on_schedule(inputs, MuxConfig(), "receipt")
-    c = compare_commands(commands_of(msgs), replayed, t_from, window=default_window(msgs, t_from))
+    window = default_window(msgs, t_from)
+    c = compare_commands(commands_of(msgs), replayed, t_from, window=window, min_duration=0.01)
     assert c.matched == c.count and c.replay_matched == c.replayed - 1
+    # Held 10 ms, under one platform step: the default comparison leaves it out.
+    assert compare_commands(commands_of(msgs), replayed, t_from, window=window).ok

@@ -261,8 +261,10 @@ def held_commands(rows: np.ndarray, min_duration: float = 0.0) -> np.ndarray:
     ``min_duration`` 0 this is the last command of each stamp: one superseded at its own clock
     instant lasted no time. Which of two inputs at (nearly) the same instant the mux takes first
     is its executor's choice, in the session and in the replay alike, and the loser's command
-    lasts until the winner's is processed: a comparison over commands held for one clock step
-    (10 ms, at most one platform step) ignores those transients and nothing that moves the robot.
+    lasts until the winner's is processed, a clock step (10 ms) or so under load. Compared over
+    commands held for one platform step (20 ms at the fake Jackal's 50 Hz), those transients
+    drop out, and nothing that moves the robot for more than one step does (the odometry
+    comparison sees that).
     """
     rows = np.asarray(rows, np.float64).reshape(-1, 3)
     order = np.argsort(rows[:, 0], kind="stable")
@@ -285,7 +287,7 @@ def recorder_lag(messages, t_from: float = -math.inf) -> float:
 
 
 def compare_commands(recorded: np.ndarray, replayed: np.ndarray, t_from: float, t_to: float | None = None,
-                     window: float = 0.05, tol: float = 1e-9, min_duration: float = 0.01) -> CommandComparison:
+                     window: float = 0.05, tol: float = 1e-9, min_duration: float = 0.02) -> CommandComparison:
     """Compare command rows ``(stamp, v, omega)`` of the recording and the replay in [t_from, t_to].
 
     Both sides are first reduced to the commands held at least ``min_duration``
