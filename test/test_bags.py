@@ -264,12 +264,12 @@ def test_record_extract_round_trip(tmp_path):
 @pytest.mark.skipif(not DATA_BAG.exists(), reason="test/data bag missing")
 def test_state_node_bag_extracts_to_its_published_states():
     res = extract_bag(DATA_BAG)
-    assert res.recorded_states >= 40
-    # The recorder joined the DDS graph a little after the state node: the first states used
-    # tracks the bag does not have, until they leave the 10-step history. From then on, every
-    # published state is rebuilt exactly.
-    late = res.recorded_states - 11
-    assert res.matched_states >= late
+    # The recorder joined the DDS graph a little after the state node: the first states' histories
+    # reach before the bag's first messages, so they are not compared (at most the 10-step history
+    # plus a timeout: 2.75 s of states). Every later published state is rebuilt exactly.
+    assert 0 < res.unverifiable_states <= 12
+    assert res.recorded_states >= 90
+    assert res.matched_states == res.recorded_states
     assert res.samples >= 30 and 0 < res.expert_samples < res.samples
 
 

@@ -81,7 +81,8 @@ class BagExtraction:
     duration: float = 0.0
     ticks: int = 0
     states: int = 0
-    recorded_states: int = 0
+    recorded_states: int = 0        # the state node's states the bag determines (compared)
+    unverifiable_states: int = 0    # its earlier states, built from messages before the bag
     matched_states: int = 0
     disambiguated: int = 0
     out_of_order: int = 0
@@ -282,6 +283,7 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
     for _, m in data[cfg.status_topic]:
         status[round(_stamp(m.header), 6)] = m
     node = _Replay(cfg.assembler)
+    verifiable_from = _verifiable_from(data, cfg)
     w = cfg.tie_window
     i = 0                                   # next event
     built: list = []                        # per tick: (state or None, fresh command or None, path id)
@@ -295,7 +297,9 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
         amb = events[i:j]                   # may have reached the node before or after the tick
         rec = recorded.get(k)
         node, state, before = _tick(node, amb, t, rec)
-        if rec is not None:
+        if rec is not None and t < verifiable_from:
+            result.unverifiable_states += 1
+        elif rec is not None:
             result.recorded_states += 1
             if state is not None and states_equal(state, state_of_msg(rec)):
                 result.matched_states += 1
@@ -311,6 +315,22 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
     result.states = sum(b[0] is not None for b in built)
     result.episodes = _episodes(ticks, built, status, cfg)
     return result
+
+
+def _verifiable_from(data: dict, cfg: ExtractConfig) -> float:
+    """First tick whose state the bag fully determines.
+
+    A state at t holds ``history_steps`` ticks of history, each from inputs up to a timeout
+    older: a state whose history reaches before the bag's first message of an input (the
+    recorder joined after the state node) was built from messages the bag lacks.
+    """
+    a = cfg.assembler
+    firsts = [msgs[0][0] for topic, msgs in data.items()
+              if msgs and topic in (cfg.pose_topic, cfg.tracks_topic, cfg.command_topic, cfg.path_topic)]
+    if not firsts:
+        return math.inf
+    reach = (a.state.history_steps - 1) * a.state.dt + max(a.pose_timeout, a.tracks_timeout, a.command_timeout)
+    return max(firsts) + reach
 
 
 def _tick(node: _Replay, amb: list, t: float, rec) -> tuple[_Replay, PolicyState | None, list]:
