@@ -88,7 +88,8 @@ class PersonDetector:
         t1 = time.perf_counter()
         pred = self.model(x)[0].numpy()
         t2 = time.perf_counter()
-        det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,))
+        det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,),
+                          image_size=(reflec.shape[1], reflec.shape[0]))
         metres = range_image_to_metres(range_counts)
         pos = np.array([box_position(b, metres, self._proj, self.rule) for b in det.boxes]).reshape(-1, 3)
         t3 = time.perf_counter()

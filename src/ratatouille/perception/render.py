@@ -301,28 +301,52 @@ class Renderer:
         top = np.percentile(refl[valid], 99) if valid.any() else 1.0
         reflec = np.clip(refl / max(top, 1e-6) * 65535.0, 0, 65535).astype(np.uint16)
         owner = np.where(valid, owner, -1)
-        boxes, who, ignore = person_boxes(owner, len(scene.people))
+        boxes, who, ignore = person_boxes(owner, scene, self.meta, self.ground_z)
         return Frame(reflec, range_counts, boxes, who, ignore, np.asarray(scene.people, dtype=np.float64).reshape(-1, 2))
 
 
-def person_boxes(owner: np.ndarray, n_people: int, min_pixels: int = 12, min_rows: int = 4):
-    """Boxes (pixel edges) of each person's visible returns; split at the image seam."""
+def person_boxes(owner: np.ndarray, scene: Scene, meta: OusterMetadata, ground_z: float,
+                 min_pixels: int = 12, min_rows: int = 4, min_visible: float = 0.5):
+    """Boxes (pixel edges) of each person's visible returns, split only at the image seam.
+
+    A box is marked *ignore* when it has fewer than ``min_pixels`` returns or ``min_rows`` rows,
+    or when occlusion (or the seam) leaves less than ``min_visible`` of the width or of the
+    (field-of-view clipped) height the person would have unoccluded: such fragments are neither
+    a person to find nor a false alarm.
+    """
     h, w = owner.shape
+    alt = np.asarray(meta.altitude_deg)
+    top_deg, bottom_deg = float(alt.max()), float(alt.min())
+    rows_per_deg = (h - 1) / (top_deg - bottom_deg)
     boxes, who, ignore = [], [], []
-    for p in range(n_people):
+    cyl = scene.cylinders
+    for p in range(len(scene.people)):
         rows, cols = np.nonzero(owner == p)
         if len(rows) == 0:
             continue
+        mine = cyl[cyl[:, 6] == p]
+        dist = max(float(np.hypot(*scene.people[p])), 0.05)
+        height = float(mine[:, 4].max() - ground_z) if len(mine) else 1.7
+        exp_cols = 2 * math.asin(min(1.0, 0.28 / dist)) / (2 * np.pi) * w
+        el_top = min(math.degrees(math.atan2(height + ground_z, dist)), top_deg)
+        el_bot = max(math.degrees(math.atan2(ground_z, dist)), bottom_deg)
+        exp_rows = max(el_top - el_bot, 0.0) * rows_per_deg
         ucols = np.unique(cols)
-        # a person across the seam (directly behind) has a gap in its columns: one run per side
-        gaps = np.nonzero(np.diff(ucols) > 1)[0]
-        runs = np.split(ucols, gaps + 1) if len(gaps) else [ucols]
+        seam = ucols[0] == 0 and ucols[-1] == w - 1 and len(ucols) < w
+        if seam:                                    # one run on each side of the image edge
+            gap = int(np.argmax(np.diff(ucols))) + 1
+            runs = [ucols[:gap], ucols[gap:]]
+        else:
+            runs = [ucols]
         for run in runs:
             sel = (cols >= run[0]) & (cols <= run[-1])
             r = rows[sel]
+            n_rows = r.max() - r.min() + 1
+            n_cols = run[-1] - run[0] + 1
             boxes.append([run[0], r.min(), run[-1] + 1, r.max() + 1])
             who.append(p)
-            ignore.append(sel.sum() < min_pixels or (r.max() - r.min() + 1) < min_rows)
+            ignore.append(sel.sum() < min_pixels or n_rows < min_rows or n_cols < min_visible * exp_cols
+                          or n_rows < min_visible * exp_rows)
     return (np.asarray(boxes, dtype=np.float32).reshape(-1, 4), np.asarray(who, dtype=np.int64),
             np.asarray(ignore, dtype=bool))
 

@@ -107,7 +107,8 @@ def predict_frames(model: YOLOX, frames, channels: str, score_threshold: float =
     out = []
     for f in frames:
         x = torch.from_numpy(network_channels(reflec_to_u8(f.reflec), range_to_u8(f.range), channels)[None])
-        det = postprocess(model(x)[0].numpy(), score_threshold, 0.45, classes=(0,))
+        det = postprocess(model(x)[0].numpy(), score_threshold, 0.45, classes=(0,),
+                          image_size=(x.shape[3], x.shape[2]))
         out.append((det.boxes, det.scores))
     return out
 

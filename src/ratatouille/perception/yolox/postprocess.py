@@ -22,7 +22,8 @@ class Detections:
 
 
 def postprocess(pred: np.ndarray, score_threshold: float = 0.3, nms_iou: float = 0.45,
-                classes: tuple | None = None, max_detections: int = 100) -> Detections:
+                classes: tuple | None = None, max_detections: int = 100,
+                image_size: tuple | None = None) -> Detections:
     """Decoded predictions of one image (N, 5 + C) -> detections after per-class NMS.
 
     Parameters
@@ -36,6 +37,8 @@ def postprocess(pred: np.ndarray, score_threshold: float = 0.3, nms_iou: float =
     classes : tuple of int, optional
         Only these class ids (e.g. ``(0,)`` = person for COCO models).
     max_detections : int
+    image_size : (width, height), optional
+        Clip the boxes to the image (a wild size regression must not leave it).
 
     Notes
     -----
@@ -62,4 +65,7 @@ def postprocess(pred: np.ndarray, score_threshold: float = 0.3, nms_iou: float =
         return empty
     idx = idx[np.argsort(-score[idx], kind="stable")][:max_detections]
     boxes = np.stack([xywh[idx, 0], xywh[idx, 1], xywh[idx, 0] + xywh[idx, 2], xywh[idx, 1] + xywh[idx, 3]], axis=1)
+    if image_size is not None:
+        boxes[:, [0, 2]] = np.clip(boxes[:, [0, 2]], 0, image_size[0])
+        boxes[:, [1, 3]] = np.clip(boxes[:, [1, 3]], 0, image_size[1])
     return Detections(boxes.astype(np.float32), score[idx].astype(np.float32), cls[idx].astype(np.int64))
