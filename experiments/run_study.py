@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -72,6 +73,8 @@ def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:
     path.write_text(json.dumps(doc, indent=1, default=float) + "\n")
     if commit:
         paths = [str(path.relative_to(ROOT))]
+        if (RESULTS / "curves").exists():
+            paths.append(str((RESULTS / "curves").relative_to(ROOT)))
         cache = ROOT / "experiments" / "cache"
         if cache.exists():
             paths.append(str(cache.relative_to(ROOT)))
@@ -102,6 +105,16 @@ def evaluate_run(run: dict, out: Path, scenarios: str, workers: int) -> dict:
             "overall": res["overall"], "per_group": res["per_group"],
             "outcomes": _count(r.outcome for r in res["results"]),
             "checkpoint": str((out / "policy.pt").relative_to(ROOT))}
+
+
+def keep_curves(name: str, out: Path) -> None:
+    """Copy the run's evaluation log (validation loss and closed-loop score per evaluation) and
+    curves next to its result, so the report's claims about training curves are checkable."""
+    dest = RESULTS / "curves"
+    dest.mkdir(parents=True, exist_ok=True)
+    for src, suffix in ((out / "eval.csv", "_eval.csv"), (out / "curves.png", "_curves.png")):
+        if src.exists():
+            shutil.copyfile(src, dest / f"{name}{suffix}")
 
 
 def _count(items) -> dict:
@@ -139,6 +152,7 @@ def main(argv: list[str] | None = None) -> int:
         data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
         out = train_run(run, study["schedule"], data, args.threads)
         doc = evaluate_run(run, out, study["evaluation"]["scenarios"], args.workers)
+        keep_curves(run["name"], out)
         write_result(result_file, doc, args.commit, f"study: {run['name']} result")
         o = doc["overall"]
         print(f"[study] {run['name']}: SR {o['success_rate']:.3f} CPM {o['collisions_per_meter']:.4f} "
