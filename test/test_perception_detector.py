@@ -25,7 +25,7 @@ HELD_OUT_SEED = 7          # synth_data: training uses set 1, the model card set
 def detector():
     if not MODEL.exists():
         pytest.skip("needs the shipped detector model")
-    torch.set_num_threads(2)
+    torch.set_num_threads(1)      # two threads on a shared 2-core machine are slower, not faster
     det = PersonDetector.from_checkpoint(MODEL, score_threshold=0.01)
     return det
 
