@@ -87,6 +87,17 @@ def test_postprocess_threshold_and_nms():
 def test_simota_assigns_cells_of_each_box_and_loss_falls_when_fitting():
     from ratatouille.perception.yolox.loss import simota_assign, yolox_loss
 
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)   # a shared 2-core machine: two OpenMP threads wait on each other
+    try:
+        _simota_and_fit()
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _simota_and_fit():
+    from ratatouille.perception.yolox.loss import simota_assign, yolox_loss
+
     model = YOLOX(yolox_config("nano", num_classes=1))
     x = torch.rand(2, 3, 64, 128) * 255   # small: the default suite stays fast
     targets = [torch.tensor([[0, 40.0, 30.0, 20.0, 40.0], [0, 100.0, 32.0, 12.0, 30.0]]), torch.zeros((0, 5))]
@@ -110,5 +121,5 @@ def test_simota_assigns_cells_of_each_box_and_loss_falls_when_fitting():
         opt.zero_grad()
         loss["total"].backward()
         opt.step()
-        first = first if first is not None else float(loss["total"])
-    assert float(loss["total"]) < first
+        first = first if first is not None else float(loss["total"].detach())
+    assert float(loss["total"].detach()) < first

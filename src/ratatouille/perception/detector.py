@@ -39,11 +39,18 @@ class PersonDetector:
         Class index of "person" (0 for COCO and for ours).
     score_threshold, nms_iou : float
     rule : PositionRule
+    freeze : bool
+        Run a TorchScript trace of the network, frozen (constants folded, BatchNorm fused) for the
+        metadata's image size: about 1.5x faster on CPU than eager mode (bench/detector_latency.py);
+        outputs agree to about 1e-4 pixel.
     """
 
     def __init__(self, model: YOLOX, channels: str = "reflec_range", person_class: int = 0,
-                 score_threshold: float = 0.3, nms_iou: float = 0.45, rule: PositionRule = PositionRule()):
+                 score_threshold: float = 0.3, nms_iou: float = 0.45, rule: PositionRule = PositionRule(),
+                 freeze: bool = True):
         self.model = model.eval()
+        self.freeze = freeze
+        self._net = None
         self.channels = channels
         self.person_class = person_class
         self.score_threshold = score_threshold
@@ -62,6 +69,12 @@ class PersonDetector:
     def set_metadata(self, meta: OusterMetadata) -> None:
         self._meta = meta
         self._proj = Projection(meta)
+        self._net = None
+        stride = max(self.model.config.strides)
+        if self.freeze and meta.height % stride == 0 and meta.width % stride == 0:
+            example = torch.zeros(1, 3, meta.height, meta.width)
+            with torch.inference_mode():
+                self._net = torch.jit.freeze(torch.jit.trace(self.model, example))
 
     @property
     def metadata(self) -> OusterMetadata | None:
@@ -86,7 +99,7 @@ class PersonDetector:
         t0 = time.perf_counter()
         x = frame_to_tensor(reflec, range_counts, self.channels)
         t1 = time.perf_counter()
-        pred = self.model(x)[0].numpy()
+        pred = (self._net or self.model)(x)[0].numpy()
         t2 = time.perf_counter()
         det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,),
                           image_size=(reflec.shape[1], reflec.shape[0]))
