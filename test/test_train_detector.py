@@ -1,14 +1,11 @@
-"""``ratatouille train-detector`` end to end on a tiny budget (slow: renders frames and trains)."""
+"""``ratatouille train-detector`` end to end on a tiny budget (8 frames, 4 steps)."""
 
 import json
-
-import pytest
 
 from ratatouille.cli import main
 from ratatouille.perception.yolox import load_checkpoint
 
 
-@pytest.mark.slow
 def test_train_detector_writes_model_curves_and_metrics(tmp_path):
     out = tmp_path / "det"
     code = main(["train-detector", "--out", str(out), "--frames", "8", "--val-frames", "4", "--steps", "4",
