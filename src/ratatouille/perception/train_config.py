@@ -18,7 +18,7 @@ class DetectorTrainConfig:
     lr: float = 2e-3
     weight_decay: float = 5e-4
     warmup: int = 60
-    ema_decay: float = 0.998
+    ema_decay: float = 0.99
     seed: int = 1
     val_seed: int = 8
     eval_every: int = 300
