@@ -16,6 +16,8 @@ before any metadata, unparsable metadata, or an image whose partner never arrive
 
 from __future__ import annotations
 
+import math
+import time
 from collections import OrderedDict
 
 import numpy as np
@@ -68,6 +70,7 @@ class DetectorNode(Node):
         self.detector = PersonDetector.from_checkpoint(p["checkpoint"], p["model_name"] or None, **kwargs)
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
+        self._last_error: dict[str, float] = {}
         self.pub = self.create_publisher(PersonDetectionArray, p["detections_topic"], SENSOR_QOS)
         self.create_subscription(String, p["metadata_topic"], self._on_metadata, LATCHED_QOS)
         self.create_subscription(Image, p["reflec_topic"], lambda m: self._on_image("reflec", m), SENSOR_QOS)
@@ -77,19 +80,11 @@ class DetectorNode(Node):
                                f"from {p['checkpoint']}; waiting for {p['metadata_topic']}")
 
     def _error(self, kind: str, text: str) -> None:
-        # one throttle per call site: rclpy keys throttling by the caller's location
-        log = self.get_logger()
-        period = float(self.p["error_period"])
-        if kind == "metadata":
-            log.error(text, throttle_duration_sec=period)
-        elif kind == "missing_metadata":
-            log.error(text, throttle_duration_sec=period)
-        elif kind == "image":
-            log.error(text, throttle_duration_sec=period)
-        elif kind == "unpaired":
-            log.error(text, throttle_duration_sec=period)
-        else:
-            log.error(text, throttle_duration_sec=period)
+        """Log ``text`` unless an error of the same ``kind`` was logged less than ``error_period`` ago."""
+        now = time.monotonic()
+        if now - self._last_error.get(kind, -math.inf) >= float(self.p["error_period"]):
+            self._last_error[kind] = now
+            self.get_logger().error(text)
 
     def _on_metadata(self, msg: String) -> None:
         try:
@@ -97,13 +92,13 @@ class DetectorNode(Node):
         except self._metadata_error as exc:
             self._error("metadata", f"bad sensor metadata on {self.p['metadata_topic']}: {exc}; no detections "
                                     f"until valid metadata arrives")
-            self.detector._meta = None
+            self.detector.clear_metadata()
             return
         stride = max(self.detector.model.config.strides)
         if meta.height % stride or meta.width % stride:
             self._error("metadata", f"sensor metadata describes {meta.height} x {meta.width} images, not a multiple "
                                     f"of the network stride {stride}; no detections")
-            self.detector._meta = None
+            self.detector.clear_metadata()
             return
         self.detector.set_metadata(meta)
         self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode})")
@@ -117,7 +112,7 @@ class DetectorNode(Node):
         try:
             arr = image_array(msg, (meta.height, meta.width))
         except ValueError as exc:
-            self._error("image", f"{kind} image on {self.p[kind + '_topic']} rejected: {exc}")
+            self._error(f"image {kind}", f"{kind} image on {self.p[kind + '_topic']} rejected: {exc}")
             return
         t = stamp_ns(msg.header.stamp)
         other = "range" if kind == "reflec" else "reflec"

@@ -76,6 +76,10 @@ class PersonDetector:
             with torch.inference_mode():
                 self._net = torch.jit.freeze(torch.jit.trace(self.model, example))
 
+    def clear_metadata(self) -> None:
+        """Forget the sensor metadata: frames are rejected until :meth:`set_metadata` again."""
+        self._meta = self._proj = self._net = None
+
     @property
     def metadata(self) -> OusterMetadata | None:
         return self._meta
