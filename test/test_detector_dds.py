@@ -3,6 +3,8 @@ errors and no output for frames without metadata, of the wrong encoding or size,
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -81,6 +83,14 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
 
         # 1. images before any metadata: error, no output
         assert until(lambda: "no valid sensor metadata" in proc.log(), lambda: send(f.reflec, f.range))
+        assert not out
+
+        # 1b. metadata without a required field: named in the error, still no output
+        bad = json.loads(meta.to_json())
+        del bad["beam_altitude_angles"]
+        meta_pub.publish(String(data=json.dumps(bad)))
+        assert probe.spin_until(lambda: "metadata lacks beam_altitude_angles" in proc.log(), 10.0), proc.log()
+        send(f.reflec, f.range)
         assert not out
 
         # 2. metadata, then a good pair: one array with both people, placed near their axes
