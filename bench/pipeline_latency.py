@@ -22,7 +22,7 @@ and reports, over the run, p50/p99 of
 
 Goal (issue 4): end-to-end p99 <= 30 ms. The last line is a JSON summary.
 
-    python bench/pipeline_latency.py [--quick] [--checkpoint models/no_perturbation_cpu.pt]
+    python bench/pipeline_latency.py [--quick] [--checkpoint models/ratatouille_cpu.pt]
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 # policy: policy state -> model -> command + action chunk.
 /**:
   ros__parameters:
-    checkpoint: models/no_perturbation_cpu.pt  # policy file (relative to the working directory)
+    checkpoint: models/ratatouille_cpu.pt  # policy file (relative to the working directory)
     execution_mode: receding    # receding (first action, re-plan each step) or ensemble
     ensemble_m: 0.1             # temporal ensembling: weight exp(-m * i), i = 0 the oldest plan
     state_timeout: 0.5          # s: zero command when the latest state is older (header stamp)

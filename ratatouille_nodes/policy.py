@@ -34,7 +34,7 @@ from .common import RELIABLE_QOS, declare, policy_state_from_msg, run_node, stam
 class PolicyNode(Node):
     def __init__(self):
         super().__init__("policy")
-        p = declare(self, checkpoint="models/no_perturbation_cpu.pt", execution_mode="receding", ensemble_m=0.1,
+        p = declare(self, checkpoint="models/ratatouille_cpu.pt", execution_mode="receding", ensemble_m=0.1,
                     state_timeout=0.5, watchdog_rate_hz=20.0, frame_id="base_link", torch_threads=1,
                     state_topic="/ratatouille/state", cmd_topic="/ratatouille/policy/cmd_vel",
                     chunk_topic="/ratatouille/policy/action_chunk")

@@ -14,7 +14,7 @@ import pytest
 
 from ros_harness import ROOT, unique_domain
 
-MODEL = ROOT / "models" / "no_perturbation_cpu.pt"
+MODEL = ROOT / "models" / "ratatouille_cpu.pt"
 SCENARIOS = ("straight_s1_d0", "circle_ccw_s1_d3", "circle_cw_s2_d3")
 
 

@@ -21,7 +21,7 @@ import sys
 log = logging.getLogger("ratatouille")
 
 #: The shipped policy the main job runs (see models/ for its card).
-SHIPPED_MODEL = "models/no_perturbation_cpu.pt"
+SHIPPED_MODEL = "models/ratatouille_cpu.pt"
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
