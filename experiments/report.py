@@ -154,8 +154,14 @@ def trajectory_figure(results: dict, path: Path) -> Path | None:
         return None
     best = max(rs, key=lambda r: r["overall"]["normalized_reward"])
     scenario = [sc for sc in load_scenarios("suite27") if sc.name == "circle_ccw_s3_d6"][0]
-    out = evaluate(str(ROOT / best["checkpoint"]), [scenario.with_seeds(scenario.seeds[:1])], keep_logs={0})
-    trajectory_png(out["logs"][0], path)
+    out = evaluate(str(ROOT / best["checkpoint"]), [scenario], keep_logs=set(range(len(scenario.seeds))))
+    outcomes = [r.outcome for r in out["results"]]
+    # The first successful episode of the four is drawn (the caption lists all four outcomes).
+    pick = next((i for i, o in enumerate(outcomes) if o == "goal"), 0)
+    trajectory_png(out["logs"][pick], path)
+    (path.with_suffix(".txt")).write_text(
+        f"{best['run']['name']}, {scenario.name}: outcomes of the 4 suite seeds {outcomes}; drawn: seed "
+        f"{scenario.seeds[pick]} ({outcomes[pick]})\n")
     return path
 
 
@@ -196,7 +202,8 @@ def main(argv: list[str] | None = None) -> int:
         group_table(results, ["ratatouille_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
         "## Ratatouille among nine humans\n",
         "Circle (counter-clockwise), 3 static and 6 dynamic humans; the purple segments are the predicted",
-        "3-step chunks every 2 s (`python experiments/report.py --trajectory`).\n",
+        "3-step chunks every 2 s (`python experiments/report.py --trajectory`).",
+        (FIG / "trajectory_nine_humans.txt").read_text() if (FIG / "trajectory_nine_humans.txt").exists() else "",
         "![trajectory](figures/trajectory_nine_humans.png)\n",
         "## Reproduce\n",
         "```bash\n.venv/bin/python experiments/run_study.py --commit   # resumes; --list shows progress\n"

@@ -63,10 +63,14 @@ def trajectory_png(ep: dict, out: str | Path) -> Path:
         ax.add_patch(plt.Circle(humans[-1, i], ep["human_radius"], color=c, alpha=0.5))
     ax.plot(poses[:, 0], poses[:, 1], color="tab:blue", lw=1.5, label="robot")
     ax.add_patch(plt.Circle(poses[-1, :2], ep["robot_radius"], color="tab:blue", alpha=0.5))
+    labelled = False
     for k in range(0, len(lg.chunks), 8):
         xy = _chunk_xy(poses[k], lg.chunks[k])
         if xy is not None:
-            ax.plot(xy[:, 0], xy[:, 1], color="tab:purple", lw=1.0)
+            # Drawn over the driven path: markers at each predicted 0.25 s step keep it visible.
+            ax.plot(xy[:, 0], xy[:, 1], color="tab:purple", lw=2.0, marker="o", ms=3,
+                    label=None if labelled else "predicted chunk")
+            labelled = True
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
     out = Path(out)
