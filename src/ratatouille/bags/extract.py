@@ -139,17 +139,18 @@ def states_equal(a: PolicyState | None, b: PolicyState) -> bool:
     return agreement(a, b) == 4
 
 
-def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
-    """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order."""
+def decoded_messages(bag, topics):
+    """Yield ``(bag_time_s, topic, msgtype, raw, msg)`` for ``topics`` in bag order.
+
+    rosbag2's Reader with the project's typestore: AnyReader would re-parse the embedded
+    definitions of every bag, which costs more than reading a short bag. Every failure
+    (unreadable file, undecodable message) is a :class:`BagError` naming the bag.
+    """
     from rosbags.rosbag2 import Reader
 
-    wanted = {cfg.pose_topic, cfg.tracks_topic, cfg.path_topic, cfg.command_topic, cfg.status_topic,
-              cfg.state_topic}
     store = typestore()
-    out: dict = {t: [] for t in wanted}
+    wanted = set(topics)
     try:
-        # rosbag2's Reader with the project's typestore: AnyReader would re-parse the embedded
-        # definitions of every bag, which costs more than reading a short bag.
         with Reader(Path(bag)) as reader:
             conns = [c for c in reader.connections if c.topic in wanted]
             for conn, t, raw in reader.messages(connections=conns):
@@ -158,11 +159,20 @@ def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
                 except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
                     raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
                                    f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
-                out[conn.topic].append((t * 1e-9, msg))
+                yield t * 1e-9, conn.topic, conn.msgtype, raw, msg
     except BagError:
         raise
     except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
         raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+
+
+def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
+    """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order."""
+    wanted = {cfg.pose_topic, cfg.tracks_topic, cfg.path_topic, cfg.command_topic, cfg.status_topic,
+              cfg.state_topic}
+    out: dict = {t: [] for t in wanted}
+    for t, topic, _, _, msg in decoded_messages(bag, wanted):
+        out[topic].append((t, msg))
     return out
 
 

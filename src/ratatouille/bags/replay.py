@@ -30,8 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .extract import BagError
-from .types import typestore
+from .extract import BagError, decoded_messages
 
 #: Inputs of an override_mux + fake_jackal replay; the autonomous source is whichever of the
 #: two command topics the bag holds (VT&R3's MPC while collecting, the policy when deployed).
@@ -88,25 +87,8 @@ def read_messages(bag, topics) -> list[BagMessage]:
     BagError
         Naming the bag and the problem: unreadable file, undecodable message.
     """
-    from rosbags.rosbag2 import Reader
-
-    store = typestore()
-    wanted = set(topics)
-    out = []
-    try:
-        with Reader(Path(bag)) as reader:
-            conns = [c for c in reader.connections if c.topic in wanted]
-            for conn, t, raw in reader.messages(connections=conns):
-                try:
-                    msg = store.deserialize_cdr(raw, conn.msgtype)
-                except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
-                    raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
-                                   f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
-                out.append(BagMessage(t * 1e-9, conn.topic, conn.msgtype, bytes(raw), msg))
-    except BagError:
-        raise
-    except Exception as exc:  # noqa: BLE001
-        raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+    out = [BagMessage(t, topic, msgtype, bytes(raw), msg)
+           for t, topic, msgtype, raw, msg in decoded_messages(bag, topics)]
     # The reader merges files and connections by time; keep that order, stable on ties.
     out.sort(key=lambda m: m.time)
     return out
