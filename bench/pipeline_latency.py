@@ -138,7 +138,8 @@ def main() -> None:
             node.stop()
 
     tracks = sorted(_stamp(m) for _, m in arrivals["tracks"])
-    policy = sorted(t for t, _ in arrivals["policy"])
+    policy_msgs = sorted(((t, m.twist.linear.x, m.twist.angular.z) for t, m in arrivals["policy"]))
+    policy = [t for t, _, _ in policy_msgs]
     mux = sorted(t for t, _ in arrivals["mux"])
     det_stamps.sort()
     e2e, tick_out, processing, stage_dt, stage_ts, stage_sp, stage_pm = [], [], [], [], [], [], []
@@ -152,9 +153,15 @@ def main() -> None:
         if j < 0:
             continue
         d = det_stamps[j]
-        k = bisect.bisect_left(policy, t_arrive - 0.002)     # its command, published with the chunk
-        if k >= len(policy):
+        # Its command: the one whose (v, omega) is the chunk's first action (receding
+        # execution), among the commands that arrived within 100 ms of the chunk.
+        v0, w0 = float(np.clip(chunk.v[0], 0.0, 1.0)), float(np.clip(chunk.omega[0], -1.0, 1.0))
+        lo, hi = bisect.bisect_left(policy, t_arrive - 0.1), bisect.bisect_right(policy, t_arrive + 0.1)
+        cands = [i for i in range(lo, hi)
+                 if abs(policy_msgs[i][1] - v0) < 1e-5 and abs(policy_msgs[i][2] - w0) < 1e-5]
+        if not cands:
             continue
+        k = min(cands, key=lambda i: abs(policy[i] - t_arrive))
         pc = policy[k]
         m = bisect.bisect_left(mux, pc)                      # the next mux output carries it
         if m >= len(mux):
@@ -173,7 +180,7 @@ def main() -> None:
                "stages": {"detection_to_tracks": pct(stage_dt), "tracks_to_state": pct(stage_ts),
                           "state_to_policy_command": pct(stage_sp), "policy_command_to_mux_output": pct(stage_pm)},
                "goal_p99_le_30ms": bool(e2e) and float(np.percentile(1e3 * np.asarray(e2e), 99)) <= 30.0}
-    print(f"{len(e2e)} traced commands over {duration:.0f} s")
+    print(f"{len(e2e)} traced commands of {len(arrivals['chunk'])} action chunks over {duration:.0f} s")
     for name, val in [("end to end", summary["end_to_end"]), ("processing", summary["processing"]),
                       ("state tick to output", summary["state_tick_to_output"]),
                       *summary["stages"].items()]:
