@@ -13,6 +13,7 @@
     sensor_xyz: [0.0, 0.0, 0.0] # sensor mount in base_link (m); default identity
     sensor_rpy: [0.0, 0.0, 0.0] # sensor mount roll, pitch, yaw (rad)
     pose_timeout: 0.5           # s: detections need a pose this close to their stamp
+    update_on_detections: true  # step on each detection frame (the sensor rate must equal rate_hz); the timer coasts
     frame_id: world             # tracking frame (VT&R3's map frame)
     detections_topic: /ratatouille/detections
     odometry_topic: /vtr/odometry

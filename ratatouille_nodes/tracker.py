@@ -1,8 +1,10 @@
 """tracker: person detections (sensor frame) + localised pose -> world-frame tracks, fixed rate.
 
 Subscribes to `/ratatouille/detections` (ratatouille_msgs/PersonDetectionArray, frame
-`os_sensor`) and `/vtr/odometry` (nav_msgs/Odometry, frame `world`); every `1 / rate_hz`
-seconds it feeds the newest detection frame (or an empty one) to
+`os_sensor`) and `/vtr/odometry` (nav_msgs/Odometry, frame `world`); on every detection frame
+(`update_on_detections`, the sensor's fixed rate, which must equal `rate_hz`) or else every
+`1 / rate_hz` seconds, and on the timer whenever frames stop, it feeds the newest detection frame
+(or an empty one) to
 :class:`ratatouille.tracking.HumanTracker` and publishes every confirmed track on
 `/ratatouille/tracks` (ratatouille_msgs/TrackedHumanArray, frame `world`), empty arrays
 included, so downstream can tell "nobody there" from "tracker down".
@@ -31,6 +33,7 @@ class TrackerNode(Node):
         p = declare(self, rate_hz=10.0, distance_threshold=1.0, hit_counter_max=10, initialization_delay=2,
                     measurement_std=0.1, accel_std=1.0, initial_speed_std=1.0, max_gap_s=1.0, max_range=50.0,
                     sensor_xyz=[0.0, 0.0, 0.0], sensor_rpy=[0.0, 0.0, 0.0], pose_timeout=0.5,
+                    update_on_detections=True,
                     frame_id="world", detections_topic="/ratatouille/detections",
                     odometry_topic="/vtr/odometry", tracks_topic="/ratatouille/tracks")
         self.p = p
@@ -42,6 +45,7 @@ class TrackerNode(Node):
             sensor_rpy=tuple(float(v) for v in p["sensor_rpy"])))
         self.poses: deque = deque()           # (stamp s, pose)
         self.pending: tuple[float, np.ndarray] | None = None
+        self.last_frame_step: float | None = None  # node-clock time of the last frame-driven step
         self.pub = self.create_publisher(TrackedHumanArray, p["tracks_topic"], RELIABLE_QOS)
         self.create_subscription(PersonDetectionArray, p["detections_topic"], self._on_detections, SENSOR_QOS)
         self.create_subscription(Odometry, p["odometry_topic"], self._on_odometry, SENSOR_QOS)
@@ -71,6 +75,12 @@ class TrackerNode(Node):
         pts = np.array([[d.position.x, d.position.y, d.position.z] for d in msg.detections],
                        dtype=np.float64).reshape(-1, 3)
         self.pending = (self._stamp_or_now(msg.header.stamp), pts)
+        if self.p["update_on_detections"]:
+            # Step at once instead of at the next tick: the LiDAR already runs at a fixed rate
+            # (set rate_hz to it), so frame-driven steps keep the Kalman filter's fixed dt and
+            # save up to 1 / rate_hz of latency. The timer coasts when frames stop.
+            self.last_frame_step = self._now()
+            self._step()
 
     def _pose_at(self, t: float) -> np.ndarray | None:
         if not self.poses:
@@ -79,6 +89,13 @@ class TrackerNode(Node):
         return pose if abs(stamp - t) <= self.p["pose_timeout"] else None
 
     def _on_timer(self) -> None:
+        now = self._now()
+        if (self.p["update_on_detections"] and self.last_frame_step is not None
+                and 0.0 <= now - self.last_frame_step < 1.5 / self.p["rate_hz"]):
+            return                            # frames are arriving and stepping the tracker
+        self._step()
+
+    def _step(self) -> None:
         now = self._now()
         detections, pose = None, None
         if self.pending is not None:
