@@ -199,7 +199,7 @@ def main(argv: list[str] | None = None) -> int:
         "![ablations](figures/ablations.png)\n",
         "## Action horizon\n", "![horizon](figures/horizon.png)\n",
         "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
-        group_table(results, ["ratatouille_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
+        group_table(results, ["ratatouille_s0", "no_flip_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
         "## Ratatouille among nine humans\n",
         "Circle (counter-clockwise), 3 static and 6 dynamic humans; the purple segments are the predicted",
         "3-step chunks every 2 s (`python experiments/report.py --trajectory`).",
