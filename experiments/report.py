@@ -111,7 +111,7 @@ def ablation_chart(results: dict, path: Path) -> Path | None:
         ax.barh(names, vals, color=colours)
         ax.set_title(title)
         ax.axvline(0, color="k", lw=0.5)
-        ax.invert_yaxis()
+    axes[0].invert_yaxis()                    # the y axis is shared: invert it once, base on top
     fig.suptitle("Ablations on the 108 suite episodes (mean over seeds)")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
