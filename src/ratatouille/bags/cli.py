@@ -142,5 +142,5 @@ def add_subcommands(sub) -> None:
     p.add_argument("--domain", type=int)
     p.set_defaults(func=collect_bags_main)
 
-    from .replay import add_subcommand
+    from .replay_run import add_subcommand
     add_subcommand(sub)

@@ -387,10 +387,3 @@ def compare_odometry(recorded: np.ndarray, replayed: np.ndarray, t_from: float,
                               max_position_error=float(err.max()), final_position_error=float(err[-1]),
                               max_yaw_error=float(dyaw.max()), max_segment_error=seg, segment=segment,
                               t_from=t_from, t_to=t_to)
-
-
-def add_subcommand(sub) -> None:
-    """Register ``ratatouille replay`` (the command lives in :mod:`ratatouille.bags.replay_run`)."""
-    from .replay_run import add_subcommand as add
-
-    add(sub)
