@@ -20,7 +20,9 @@ import os
 import sys
 import time
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from ratatouille.middleware import dds_environment
+
+dds_environment()   # loopback only, large-image Fast DDS profile: before rclpy's participant
 
 import rclpy  # noqa: E402
 from rclpy.exceptions import ParameterException  # noqa: E402

@@ -9,8 +9,11 @@ from typing import Callable
 
 import numpy as np
 
-# Never multicast beyond this machine: set before rclpy creates its context.
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from ratatouille.middleware import dds_environment
+
+# Never multicast beyond this machine, and a shared-memory segment that holds LiDAR images:
+# set before rclpy creates its participant.
+dds_environment()
 
 import rclpy  # noqa: E402
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402

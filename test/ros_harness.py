@@ -16,6 +16,9 @@ from pathlib import Path
 
 import pytest
 
+from ratatouille.middleware import dds_environment
+
+dds_environment()   # the probe in this process uses the stack's Fast DDS profile too
 rclpy = pytest.importorskip("rclpy")
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
@@ -32,7 +35,7 @@ def ros_env(domain: int, **extra: str) -> dict:
     env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
            "PYTHONUNBUFFERED": "1", "OMP_NUM_THREADS": "1"}
     env.update(extra)
-    return env
+    return dict(dds_environment(env))
 
 
 def _param_arg(value) -> str:

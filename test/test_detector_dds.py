@@ -136,3 +136,39 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
         probe.close()
         code = proc.stop()
     assert code == 0, proc.log()[-2000:]
+
+
+@pytest.mark.skipif(not MODEL.exists(), reason="needs the shipped detector model")
+def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
+    """A scan's two 256 KiB images published back to back from one participant both arrive.
+
+    With Fast DDS's default 512 KiB shared-memory segment the second image overwrote the first
+    before the detector took it, and nearly every scan went unpaired; ``params/fastdds.xml``
+    (set by ``ratatouille.middleware``) sizes the segment for several scans.
+    """
+    meta, f = frame
+    domain = unique_domain()
+    proc = NodeProcess("detector", domain, tmp_path, params_file=ROOT / "params/detector.yaml",
+                       params={"checkpoint": str(MODEL)})
+    probe = Probe(domain)
+    try:
+        out = probe.listen(PersonDetectionArray, "/ratatouille/detections", SENSOR_QOS)
+        meta_pub = probe.node.create_publisher(String, "/ouster/metadata", LATCHED_QOS)
+        refl_pub = probe.node.create_publisher(Image, "/ouster/reflec_image", SENSOR_QOS)
+        rng_pub = probe.node.create_publisher(Image, "/ouster/range_image", SENSOR_QOS)
+        meta_pub.publish(String(data=meta.to_json()))
+        ok = probe.spin_until(lambda: "sensor metadata: 128 beams" in proc.log() or not proc.alive(), START_TIMEOUT)
+        assert ok and proc.alive(), proc.log()[-3000:]
+        probe.spin_until(lambda: refl_pub.get_subscription_count() > 0 and rng_pub.get_subscription_count() > 0, 10.0)
+        scans = 10
+        for sec in range(1, scans + 1):
+            refl_pub.publish(_image(f.reflec, sec))
+            rng_pub.publish(_image(f.range, sec))
+            probe.spin_for(0.4)
+        probe.spin_until(lambda: len(out) >= scans, 3.0)
+        detected = sorted({m.header.stamp.sec for m in out})
+        assert len(detected) >= scans - 1, (detected, proc.log()[-2000:])
+    finally:
+        probe.close()
+        code = proc.stop()
+    assert code == 0, proc.log()[-2000:]

@@ -39,6 +39,8 @@ from typing import TextIO
 
 import yaml
 
+from ratatouille.middleware import dds_environment
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -134,6 +136,7 @@ def stack_env(domain: int | None = None) -> dict:
     """The environment every node gets: loopback discovery and one domain id."""
     env = dict(os.environ)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    dds_environment(env)
     if domain is not None:
         env["ROS_DOMAIN_ID"] = str(domain)
     elif "ROS_DOMAIN_ID" not in env:
