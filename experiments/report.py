@@ -22,6 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from run_study import RESULTS, ROOT, load_study  # noqa: E402
+from ship import GOALS, best_run, ratatouille_runs  # noqa: E402
 
 DOC = ROOT / "docs" / "results.md"
 FIG = ROOT / "docs" / "figures"
@@ -92,6 +93,46 @@ def group_table(results: dict, names: list[str]) -> str:
         pg = r["per_group"]
         lines.append(f"| {name} | " + " | ".join(fmt(pg.get(g, {}).get("success_rate"), "{:.3f}") for g in groups)
                      + " | " + " | ".join(fmt(pg.get(g, {}).get("normalized_reward"), "{:.3f}") for g in groups) + " |")
+    return "\n".join(lines)
+
+
+def goal_table(results: dict) -> str:
+    """The shipped run (ship.py's rule) against each goal, with the margin."""
+    runs = ratatouille_runs(list(results.values()))
+    if not runs:
+        return "pending"
+    best = best_run(runs)
+    lines = [f"Shipped: `{best['run']['name']}` (`models/ratatouille_cpu.pt`, chosen by `experiments/ship.py`: "
+             "the highest normalised reward of the Ratatouille seeds).\n",
+             "| metric | goal | shipped | margin | met |", "|---|---|---|---|---|"]
+    for key, bound, op in GOALS:
+        v = best["overall"][key]
+        f = next(f for k, _, f in METRICS if k == key)
+        met = v >= bound if op == ">=" else v <= bound
+        margin = v - bound
+        lines.append(f"| {next(n for k, n, _ in METRICS if k == key)} | {op} {fmt(bound, f)} | {fmt(v, f)} | "
+                     f"{'+' if margin >= 0 else ''}{fmt(margin, f)} | {'yes' if met else '**no**'} |")
+    return "\n".join(lines)
+
+
+def seed_pair_table(results: dict) -> str:
+    """Ratatouille against Base seed by seed: the issue asks for Ratatouille ahead on all 3."""
+    lines = ["| seed | SR Base | SR Ratatouille | ahead on SR | norm. Base | norm. Ratatouille | ahead on norm. |",
+             "|---|---|---|---|---|---|---|"]
+    ahead = []
+    for seed in range(3):
+        b, r = results.get(f"base_s{seed}"), results.get(f"ratatouille_s{seed}")
+        if b is None or r is None:
+            lines.append(f"| {seed} | pending | | | | | |")
+            continue
+        bo, ro = b["overall"], r["overall"]
+        sr_ahead = ro["success_rate"] > bo["success_rate"]
+        nr_ahead = ro["normalized_reward"] > bo["normalized_reward"]
+        ahead.append(sr_ahead and nr_ahead)
+        lines.append(f"| {seed} | {bo['success_rate']:.3f} | {ro['success_rate']:.3f} | {'yes' if sr_ahead else 'no'} | "
+                     f"{bo['normalized_reward']:.3f} | {ro['normalized_reward']:.3f} | {'yes' if nr_ahead else 'no'} |")
+    lines.append(f"\nRatatouille ahead of Base on both in {sum(ahead)} of {len(ahead)} seed pairs "
+                 f"(goal: all 3).")
     return "\n".join(lines)
 
 
@@ -195,6 +236,8 @@ def main(argv: list[str] | None = None) -> int:
         "## Base vs Ratatouille\n",
         seed_table(results, [("Base", "base", "large"), ("Ratatouille", "ratatouille", "large"),
                              ("Base", "base", "small"), ("Ratatouille", "ratatouille", "small")]), "",
+        "### Seed by seed\n", seed_pair_table(results), "",
+        "## The shipped policy against the goals\n", goal_table(results), "",
         "## Every run\n", run_table(results, names), "",
         "![ablations](figures/ablations.png)\n",
         "## Action horizon\n", "![horizon](figures/horizon.png)\n",

@@ -22,14 +22,27 @@ MODEL = ROOT / "models" / "ratatouille_cpu.pt"
 CARD = ROOT / "models" / "ratatouille_cpu.md"
 
 
+#: The issue-7 goals for the shipped policy on the 108 suite episodes: (metric, bound, direction).
+GOALS = [("success_rate", 0.90, ">="), ("collisions_per_meter", 0.01, "<="), ("normalized_reward", 0.90, ">=")]
+
+
+def ratatouille_runs(results: list[dict]) -> list[dict]:
+    """The finished runs of the full recipe on the large dataset (the candidates for shipping)."""
+    return [r for r in results if "run" in r and r["run"]["preset"] == "ratatouille" and r["run"]["data"] == "large"]
+
+
+def best_run(runs: list[dict]) -> dict:
+    """The shipping rule: the highest normalised reward on the 108 episodes."""
+    return max(runs, key=lambda r: r["overall"]["normalized_reward"])
+
+
 def main() -> int:
     study = load_study()
-    runs = [json.loads(p.read_text()) for p in sorted(RESULTS.glob("ratatouille_s*.json"))]
-    runs = [r for r in runs if r["run"]["preset"] == "ratatouille" and r["run"]["data"] == "large"]
+    runs = ratatouille_runs([json.loads(p.read_text()) for p in sorted(RESULTS.glob("*.json"))])
     if not runs:
         print("no finished ratatouille run on the large dataset yet")
         return 1
-    best = max(runs, key=lambda r: r["overall"]["normalized_reward"])
+    best = best_run(runs)
     shutil.copyfile(ROOT / best["checkpoint"], MODEL)
     run, o, data = best["run"], best["overall"], json.loads((RESULTS / "data_large.json").read_text())
     spec = study["datasets"]["large"]
