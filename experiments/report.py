@@ -48,8 +48,10 @@ def mean_sd(values: list[float]) -> tuple[float, float]:
     return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
 
 
-def runs_of(results: dict, preset: str, data: str) -> list[dict]:
-    return [r for r in results.values() if "run" in r and r["run"]["preset"] == preset and r["run"]["data"] == data]
+def runs_of(results: dict, preset: str, data: str, schedule: str | None = None) -> list[dict]:
+    """Finished runs of ``preset`` on ``data``; ``schedule`` None means the study's default schedule."""
+    return [r for r in results.values() if "run" in r and r["run"]["preset"] == preset and r["run"]["data"] == data
+            and r["run"].get("schedule") == schedule]
 
 
 def seed_table(results: dict, rows: list[tuple[str, str, str]]) -> str:
@@ -240,6 +242,8 @@ def main(argv: list[str] | None = None) -> int:
         "## The shipped policy against the goals\n", goal_table(results), "",
         "## Every run\n", run_table(results, names), "",
         "![ablations](figures/ablations.png)\n",
+        "## Training length (the same data, 3x the steps: `cpu_p960_x3`)\n",
+        run_table(results, ["ratatouille_s0", "ratatouille_long_s0", "base_s0", "base_long_s0"]), "",
         "## Action horizon\n", "![horizon](figures/horizon.png)\n",
         "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
         group_table(results, ["ratatouille_s0", "no_flip_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",

@@ -41,3 +41,6 @@ runs:
   # The smaller data regime.
   - {name: ratatouille_small_s0,  preset: ratatouille,        data: small, seed: 0}
   - {name: base_small_s0,         preset: base,               data: small, seed: 0}
+  # Training length: the full recipe and Base for 3x the steps (cpu_p960_x3, 14,400 steps).
+  - {name: ratatouille_long_s0,   preset: ratatouille,        data: large, seed: 0, schedule: cpu_p960_x3}
+  - {name: base_long_s0,          preset: base,               data: large, seed: 0, schedule: cpu_p960_x3}

@@ -85,7 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--data", required=True, help="dataset .npz (see ratatouille.dataset)")
     p.add_argument("--out", required=True, help="run directory")
     p.add_argument("--preset", default="ratatouille", help="model preset (ratatouille presets)")
-    p.add_argument("--schedule", default="cpu", help="paper | cpu | cpu_p960 | smoke")
+    p.add_argument("--schedule", default="cpu", help="a schedule of presets.yaml (`ratatouille presets` lists them)")
     p.add_argument("--steps", type=int)
     p.add_argument("--batch-size", type=int)
     p.add_argument("--seed", type=int)

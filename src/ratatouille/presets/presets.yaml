@@ -46,6 +46,18 @@ schedules:
     best_metric: closed_loop
     val_scenarios: validation
     val_episodes: 1
+  cpu_p960_x3:   # cpu_p960 trained 3x longer (15 periods, decay from the same 40 % of the run):
+    # the study's test of whether training length, not the recipe, limits it at this scale.
+    lr: 0.001
+    steps: 14400
+    perturb_period: 960
+    perturb_decay_start: 5760
+    eval_every: 480
+    log_every: 40
+    checkpoint_every: 960
+    best_metric: closed_loop
+    val_scenarios: validation
+    val_episodes: 1
   smoke:  # for tests: a few steps, same ratios, validation loss as "best" (no simulator runs)
     steps: 40
     perturb_period: 1
