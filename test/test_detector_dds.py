@@ -3,6 +3,7 @@ errors and no output for frames without metadata, of the wrong encoding or size,
 
 from __future__ import annotations
 
+import contextlib
 import json
 
 import numpy as np
@@ -35,6 +36,29 @@ def _image(arr: np.ndarray, sec: int, encoding: str = "mono16") -> Image:
     return msg
 
 
+@contextlib.contextmanager
+def detector_io(tmp_path, **params):
+    """The detector node started with ``params``, a probe publishing its three inputs and
+    listening to its detections; on exit, the node must stop cleanly on SIGINT."""
+    domain = unique_domain()
+    proc = NodeProcess("detector", domain, tmp_path, params_file=ROOT / "params/detector.yaml",
+                       params={"checkpoint": str(MODEL), **params})
+    probe = Probe(domain)
+    try:
+        out = probe.listen(PersonDetectionArray, "/ratatouille/detections", SENSOR_QOS)
+        pubs = [probe.node.create_publisher(String, "/ouster/metadata", LATCHED_QOS),
+                probe.node.create_publisher(Image, "/ouster/reflec_image", SENSOR_QOS),
+                probe.node.create_publisher(Image, "/ouster/range_image", SENSOR_QOS)]
+        ok = probe.spin_until(lambda: all(p.get_subscription_count() > 0 for p in pubs) or not proc.alive(),
+                              START_TIMEOUT)
+        assert ok and proc.alive(), proc.log()[-3000:]
+        yield (proc, probe, out, *pubs)
+    finally:
+        probe.close()
+        code = proc.stop()
+    assert code == 0, proc.log()[-2000:]
+
+
 @pytest.fixture(scope="module")
 def frame():
     meta = synthetic_os0_128(1024)
@@ -49,18 +73,7 @@ def frame():
 @pytest.mark.skipif(not MODEL.exists(), reason="needs the shipped detector model")
 def test_detector_node_good_and_malformed_frames(tmp_path, frame):
     meta, f = frame
-    domain = unique_domain()
-    proc = NodeProcess("detector", domain, tmp_path, params_file=ROOT / "params/detector.yaml",
-                       params={"checkpoint": str(MODEL), "error_period": 0.5})
-    probe = Probe(domain)
-    try:
-        out = probe.listen(PersonDetectionArray, "/ratatouille/detections", SENSOR_QOS)
-        meta_pub = probe.node.create_publisher(String, "/ouster/metadata", LATCHED_QOS)
-        refl_pub = probe.node.create_publisher(Image, "/ouster/reflec_image", SENSOR_QOS)
-        rng_pub = probe.node.create_publisher(Image, "/ouster/range_image", SENSOR_QOS)
-        ok = probe.spin_until(lambda: (refl_pub.get_subscription_count() > 0 and rng_pub.get_subscription_count() > 0
-                                       and meta_pub.get_subscription_count() > 0) or not proc.alive(), START_TIMEOUT)
-        assert ok and proc.alive(), proc.log()[-3000:]
+    with detector_io(tmp_path, error_period=0.5) as (proc, probe, out, meta_pub, refl_pub, rng_pub):
 
         stamp = iter(range(1, 10_000))
 
@@ -132,10 +145,6 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
         # 6. the node survived everything and still detects
         assert until(lambda: len(out) > n_good, lambda: send(f.reflec, f.range)) and proc.alive()
         assert len(out[-1].detections) == 2
-    finally:
-        probe.close()
-        code = proc.stop()
-    assert code == 0, proc.log()[-2000:]
 
 
 @pytest.mark.skipif(not MODEL.exists(), reason="needs the shipped detector model")
@@ -147,19 +156,9 @@ def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
     (set by ``ratatouille.middleware``) sizes the segment for several scans.
     """
     meta, f = frame
-    domain = unique_domain()
-    proc = NodeProcess("detector", domain, tmp_path, params_file=ROOT / "params/detector.yaml",
-                       params={"checkpoint": str(MODEL)})
-    probe = Probe(domain)
-    try:
-        out = probe.listen(PersonDetectionArray, "/ratatouille/detections", SENSOR_QOS)
-        meta_pub = probe.node.create_publisher(String, "/ouster/metadata", LATCHED_QOS)
-        refl_pub = probe.node.create_publisher(Image, "/ouster/reflec_image", SENSOR_QOS)
-        rng_pub = probe.node.create_publisher(Image, "/ouster/range_image", SENSOR_QOS)
+    with detector_io(tmp_path) as (proc, probe, out, meta_pub, refl_pub, rng_pub):
         meta_pub.publish(String(data=meta.to_json()))
-        ok = probe.spin_until(lambda: "sensor metadata: 128 beams" in proc.log() or not proc.alive(), START_TIMEOUT)
-        assert ok and proc.alive(), proc.log()[-3000:]
-        probe.spin_until(lambda: refl_pub.get_subscription_count() > 0 and rng_pub.get_subscription_count() > 0, 10.0)
+        assert probe.spin_until(lambda: "sensor metadata: 128 beams" in proc.log(), 10.0), proc.log()[-3000:]
         scans = 10
         for sec in range(1, scans + 1):
             refl_pub.publish(_image(f.reflec, sec))
@@ -168,7 +167,3 @@ def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
         probe.spin_until(lambda: len(out) >= scans, 3.0)
         detected = sorted({m.header.stamp.sec for m in out})
         assert len(detected) >= scans - 1, (detected, proc.log()[-2000:])
-    finally:
-        probe.close()
-        code = proc.stop()
-    assert code == 0, proc.log()[-2000:]
