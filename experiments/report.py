@@ -138,6 +138,19 @@ def seed_pair_table(results: dict) -> str:
     return "\n".join(lines)
 
 
+def terms_table() -> str:
+    """Mean reward per episode by term (experiments/reward_terms.py), expert first."""
+    path = RESULTS / "reward_terms.json"
+    if not path.exists():
+        return "pending (`python experiments/reward_terms.py`)"
+    models = json.loads(path.read_text())["models"]
+    keys = sorted({k for m in models.values() for k in m["terms"]})
+    lines = ["| model | return | " + " | ".join(keys) + " |", "|" + "---|" * (2 + len(keys))]
+    for name, m in models.items():
+        lines.append(f"| {name} | {m['reward']:.1f} | " + " | ".join(f"{m['terms'].get(k, 0.0):.1f}" for k in keys) + " |")
+    return "\n".join(lines)
+
+
 def ablation_chart(results: dict, path: Path) -> Path | None:
     names, sr, norm = [], [], []
     for preset in ABLATIONS:
@@ -241,6 +254,9 @@ def main(argv: list[str] | None = None) -> int:
         "### Seed by seed\n", seed_pair_table(results), "",
         "## The shipped policy against the goals\n", goal_table(results), "",
         "## Every run\n", run_table(results, names), "",
+        "## Where the return goes (mean per episode by reward term, 108 episodes)\n",
+        "Written by `python experiments/reward_terms.py`; the terms are those of `docs/simulator.md`.\n",
+        terms_table(), "",
         "![ablations](figures/ablations.png)\n",
         "## Training length (the same data, 3x the steps: `cpu_p960_x3`)\n",
         run_table(results, ["ratatouille_s0", "ratatouille_long_s0", "base_s0", "base_long_s0"]), "",
