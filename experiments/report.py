@@ -260,6 +260,8 @@ def main(argv: list[str] | None = None) -> int:
         "![ablations](figures/ablations.png)\n",
         "## Training length (the same data, 3x the steps: `cpu_p960_x3`)\n",
         run_table(results, ["ratatouille_s0", "ratatouille_long_s0", "base_s0", "base_long_s0"]), "",
+        "## Selection noise (\"best\" judged on 54 validation episodes, not 27: `cpu_p960_val2`)\n",
+        run_table(results, ["ratatouille_s0", "ratatouille_val2_s0"]), "",
         "## Action horizon\n", "![horizon](figures/horizon.png)\n",
         "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
         group_table(results, ["ratatouille_s0", "no_flip_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",

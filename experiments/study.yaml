@@ -44,3 +44,5 @@ runs:
   # Training length: the full recipe and Base for 3x the steps (cpu_p960_x3, 14,400 steps).
   - {name: ratatouille_long_s0,   preset: ratatouille,        data: large, seed: 0, schedule: cpu_p960_x3}
   - {name: base_long_s0,          preset: base,               data: large, seed: 0, schedule: cpu_p960_x3}
+  # Selection noise: "best" judged on 54 validation episodes instead of 27 (cpu_p960_val2).
+  - {name: ratatouille_val2_s0,   preset: ratatouille,        data: large, seed: 0, schedule: cpu_p960_val2}

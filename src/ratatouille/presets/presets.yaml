@@ -58,6 +58,18 @@ schedules:
     best_metric: closed_loop
     val_scenarios: validation
     val_episodes: 1
+  cpu_p960_val2:   # cpu_p960 judging "best" on both validation seeds (54 episodes, not 27): the
+    # study's test of whether a noisy best-of selection, not training, limits the recipe here.
+    lr: 0.001
+    steps: 4800
+    perturb_period: 960
+    perturb_decay_start: 1920
+    eval_every: 240
+    log_every: 40
+    checkpoint_every: 480
+    best_metric: closed_loop
+    val_scenarios: validation
+    val_episodes: 2
   smoke:  # for tests: a few steps, same ratios, validation loss as "best" (no simulator runs)
     steps: 40
     perturb_period: 1
