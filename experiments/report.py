@@ -151,6 +151,33 @@ def terms_table() -> str:
     return "\n".join(lines)
 
 
+def selection_table(results: dict) -> str:
+    """Exported (best closed-loop validation) weights against the final weights of the same run."""
+    path = RESULTS / "final_weights.json"
+    if not path.exists():
+        return "pending (`python experiments/final_weights.py`)"
+    final = json.loads(path.read_text())
+    lines = ["| run | weights | " + " | ".join(m[1] for m in METRICS) + " |", "|" + "---|" * (2 + len(METRICS))]
+    for name, fin in final.items():
+        best = results[name]["overall"]
+        step = next((row for row in _eval_rows(name) if "best" in row[4]), None) if _eval_rows(name) else None
+        label = f"best (step {step[0]})" if step else "best"
+        lines.append(f"| {name} | {label} | " + " | ".join(fmt(best.get(k), f) for k, _, f in METRICS) + " |")
+        lines.append(f"| {name} | final (step {fin['step']}) | " + " | ".join(fmt(fin.get(k), f) for k, _, f in METRICS) + " |")
+    return "\n".join(lines)
+
+
+def _eval_rows(name: str) -> list[list[str]]:
+    """The committed evaluation log of a run, last "best" event last (reversed for next())."""
+    import csv
+
+    path = RESULTS / "curves" / f"{name}_eval.csv"
+    if not path.exists():
+        return []
+    rows = list(csv.reader(path.open()))[1:]
+    return rows[::-1]
+
+
 def ablation_chart(results: dict, path: Path) -> Path | None:
     names, sr, norm = [], [], []
     for preset in ABLATIONS:
@@ -254,6 +281,10 @@ def main(argv: list[str] | None = None) -> int:
         "### Seed by seed\n", seed_pair_table(results), "",
         "## The shipped policy against the goals\n", goal_table(results), "",
         "## Every run\n", run_table(results, names), "",
+        "## Checkpoint selection (exported best against final weights)\n",
+        "Every run, Base included, exports the weights of its best closed-loop validation score;",
+        "`python experiments/final_weights.py` evaluates the same runs' final weights.\n",
+        selection_table(results), "",
         "## Where the return goes (mean per episode by reward term, 108 episodes)\n",
         "Written by `python experiments/reward_terms.py`; the terms are those of `docs/simulator.md`.\n",
         terms_table(), "",
