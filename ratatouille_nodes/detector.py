@@ -100,8 +100,10 @@ class DetectorNode(Node):
                                     f"of the network stride {stride}; no detections")
             self.detector.clear_metadata()
             return
-        self.detector.set_metadata(meta)
-        self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode})")
+        t0 = time.monotonic()
+        self.detector.set_metadata(meta)    # traces and freezes the network for this image size
+        self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode}); "
+                               f"network ready for that size in {time.monotonic() - t0:.1f} s")
 
     def _on_image(self, kind: str, msg: Image) -> None:
         meta = self.detector.metadata

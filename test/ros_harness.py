@@ -68,11 +68,13 @@ class NodeProcess:
         return self.proc.poll() is None
 
     def log(self) -> str:
-        self._log.flush()
+        if not self._log.closed:        # still readable after stop()
+            self._log.flush()
         return self.log_path.read_text()
 
-    def stop(self, timeout: float = 5.0) -> int:
-        """SIGINT (as Ctrl-C), then kill if it does not exit; returns the exit code."""
+    def stop(self, timeout: float = 15.0) -> int:
+        """SIGINT (as Ctrl-C), then kill if it does not exit within ``timeout`` (generous: a
+        node busy with a backlog on a loaded machine takes seconds); returns the exit code."""
         if self.alive():
             self.proc.send_signal(signal.SIGINT)
             try:

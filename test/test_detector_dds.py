@@ -21,7 +21,7 @@ from ratatouille.perception.render import Renderer, Scene, person_cylinders  # n
 from ratatouille_nodes.common import LATCHED_QOS, SENSOR_QOS  # noqa: E402
 
 MODEL = ROOT / "models" / "yolox_nano_person.pth"
-START_TIMEOUT = 60.0
+START_TIMEOUT = 60.0     # also bounds valid metadata: the detector traces and freezes its network then
 
 
 def _image(arr: np.ndarray, sec: int, encoding: str = "mono16") -> Image:
@@ -108,7 +108,7 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
 
         # 2. metadata, then a good pair: one array with both people, placed near their axes
         meta_pub.publish(String(data=meta.to_json()))
-        assert probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), 10.0), proc.log()
+        assert probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), START_TIMEOUT), proc.log()
         assert until(lambda: len(out) >= 1, lambda: send(f.reflec, f.range)), proc.log()[-3000:]
         msg = out[0]
         assert msg.header.frame_id == "os_sensor"
@@ -158,7 +158,7 @@ def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
     meta, f = frame
     with detector_io(tmp_path) as (proc, probe, out, meta_pub, refl_pub, rng_pub):
         meta_pub.publish(String(data=meta.to_json()))
-        assert probe.spin_until(lambda: "sensor metadata: 128 beams" in proc.log(), 10.0), proc.log()[-3000:]
+        assert probe.spin_until(lambda: "sensor metadata: 128 beams" in proc.log(), START_TIMEOUT), proc.log()[-3000:]
         scans = 10
         for sec in range(1, scans + 1):
             refl_pub.publish(_image(f.reflec, sec))
