@@ -303,6 +303,9 @@ def main(argv: list[str] | None = None) -> int:
         "![trajectory](figures/trajectory_nine_humans.png)\n",
         "## Reproduce\n",
         "```bash\n.venv/bin/python experiments/run_study.py --commit   # resumes; --list shows progress\n"
+        ".venv/bin/python experiments/reward_terms.py              # the reward-term table\n"
+        ".venv/bin/python experiments/final_weights.py             # the checkpoint-selection table\n"
+        ".venv/bin/python experiments/ship.py                      # models/ratatouille_cpu.pt and its card\n"
         ".venv/bin/python experiments/report.py --trajectory\n```\n",
     ]
     discussion = ROOT / "experiments" / "discussion.md"
