@@ -160,22 +160,22 @@ def selection_table(results: dict) -> str:
     lines = ["| run | weights | " + " | ".join(m[1] for m in METRICS) + " |", "|" + "---|" * (2 + len(METRICS))]
     for name, fin in final.items():
         best = results[name]["overall"]
-        step = next((row for row in _eval_rows(name) if "best" in row[4]), None) if _eval_rows(name) else None
-        label = f"best (step {step[0]})" if step else "best"
+        step = last_best_step(name)
+        label = "best" if step is None else f"best (step {step})"
         lines.append(f"| {name} | {label} | " + " | ".join(fmt(best.get(k), f) for k, _, f in METRICS) + " |")
         lines.append(f"| {name} | final (step {fin['step']}) | " + " | ".join(fmt(fin.get(k), f) for k, _, f in METRICS) + " |")
     return "\n".join(lines)
 
 
-def _eval_rows(name: str) -> list[list[str]]:
-    """The committed evaluation log of a run, last "best" event last (reversed for next())."""
+def last_best_step(name: str) -> int | None:
+    """The step of the run's last "best" event in its committed evaluation log (the exported weights)."""
     import csv
 
     path = RESULTS / "curves" / f"{name}_eval.csv"
     if not path.exists():
-        return []
-    rows = list(csv.reader(path.open()))[1:]
-    return rows[::-1]
+        return None
+    steps = [int(row["step"]) for row in csv.DictReader(path.open()) if "best" in row["event"]]
+    return steps[-1] if steps else None
 
 
 def ablation_chart(results: dict, path: Path) -> Path | None:

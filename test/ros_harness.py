@@ -35,7 +35,7 @@ def ros_env(domain: int, **extra: str) -> dict:
     env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
            "PYTHONUNBUFFERED": "1", "OMP_NUM_THREADS": "1"}
     env.update(extra)
-    return dict(dds_environment(env))
+    return dds_environment(env)
 
 
 def _param_arg(value) -> str:
