@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ratatouille.paths import circle_path
-from ratatouille.state import PolicyState, StateConfig, build_state
+from ratatouille.core.paths import circle_path
+from ratatouille.core.state import PolicyState, StateConfig, build_state
 
 
 def make_state(rng: np.random.Generator, n_humans: int, config: StateConfig = StateConfig()) -> PolicyState:

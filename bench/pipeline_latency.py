@@ -44,9 +44,11 @@ os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 
 from ros_harness import NodeProcess, Probe, unique_domain  # noqa: E402
 
+from ratatouille.core.messages import header_seconds  # noqa: E402
+
 
 def _stamp(msg) -> float:
-    return msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+    return header_seconds(msg)
 
 
 def pct(xs) -> dict:
@@ -67,7 +69,8 @@ def main() -> None:
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from nav_msgs.msg import Odometry, Path as PathMsg
     from ratatouille_msgs.msg import ActionChunk, PersonDetection, PersonDetectionArray, TrackedHumanArray
-    from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, set_yaw
+    from ratatouille.core.geometry import set_yaw
+    from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS
 
     domain = unique_domain()
     logs = Path(tempfile.mkdtemp(prefix="pipeline_latency_"))

@@ -23,7 +23,7 @@ import torch
 from common import make_state, percentiles
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
 from ratatouille.policy.reference import reference_forward
-from ratatouille.state import collate_states
+from ratatouille.core.state import collate_states
 
 
 def time_calls(fn, reps: int, warmup: int = 10) -> list[float]:

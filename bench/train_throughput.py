@@ -26,10 +26,10 @@ import torch
 from torch.utils.flop_counter import FlopCounterMode
 
 from common import make_state
-from ratatouille.dataset import DatasetWriter, DemoDataset
-from ratatouille.presets import make_config
+from ratatouille.learn.dataset import DatasetWriter, DemoDataset
+from ratatouille.learn.presets import make_config
 from ratatouille.policy import RatatouillePolicy
-from ratatouille.train import GlobalBatchSampler, _flip_targets, make_optimizer
+from ratatouille.learn.train import GlobalBatchSampler, _flip_targets, make_optimizer
 
 
 def synthetic_dataset(path: Path, episodes: int, steps: int) -> Path:

@@ -18,6 +18,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from run_study import RESULTS, ROOT, load_study  # noqa: E402
 
+from ratatouille.policy import load_policy  # noqa: E402
+from ratatouille.policy.checkpoint import write_policy_contract  # noqa: E402
+
 MODEL = ROOT / "models" / "ratatouille_cpu.pt"
 CARD = ROOT / "models" / "ratatouille_cpu.md"
 
@@ -44,6 +47,8 @@ def main() -> int:
         return 1
     best = best_run(runs)
     shutil.copyfile(ROOT / best["checkpoint"], MODEL)
+    # The state node reads the shipped model's state contract beside it (ratatouille.core.contract).
+    write_policy_contract(MODEL, load_policy(MODEL).config)
     run, o, data = best["run"], best["overall"], json.loads((RESULTS / "data_large.json").read_text())
     spec = study["datasets"]["large"]
     others = ", ".join(f"{r['run']['name']} {r['overall']['normalized_reward']:.3f}" for r in runs if r is not best)
@@ -68,7 +73,7 @@ successful episodes only: {data['kept']} of {data['episodes']} episodes, {data['
 ## Training
 
 `ratatouille train --preset ratatouille --schedule {study['schedule']} --seed {run['seed']} --threads 1`:
-4,800 steps, batch 256, perturbation every 960 steps (see `src/ratatouille/presets/presets.yaml`
+4,800 steps, batch 256, perturbation every 960 steps (see `src/ratatouille/learn/presets/presets.yaml`
 for why not the paper's ratio), "best" = closed-loop normalised reward on the 27 validation
 episodes every 240 steps (best {best['train']['best_score']:.3f}). Wall time of its last sitting on
 the project's 2-core CPU machine, shared with other jobs: {best['train']['elapsed_s']:.0f} s.

@@ -12,7 +12,7 @@ datasets:
 
 evaluation: {scenarios: suite27}   # 27 scenarios x 4 seeds = 108 episodes
 
-schedule: cpu_p960   # see src/ratatouille/presets/presets.yaml for why not plain cpu
+schedule: cpu_p960   # see src/ratatouille/learn/presets/presets.yaml for why not plain cpu
 
 # Run order is priority order: the headline comparison first, then the ablations.
 runs:

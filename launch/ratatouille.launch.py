@@ -23,7 +23,7 @@ sys.path.insert(0, os.path.join(ROOT, "src"))
 
 
 def _nodes(context):
-    from ratatouille.launch import load_stack, resolve
+    from ratatouille.stack.launch import load_stack, resolve
 
     stack = load_stack(LaunchConfiguration("stack").perform(context))
     actions = []

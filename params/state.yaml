@@ -1,20 +1,8 @@
-# state: tracks + localised pose + taught path + executed commands -> policy state every dt.
+# state: tracks + localised pose + taught path + executed commands -> the policy state every state.dt.
+# Defaults: StateNodeParams (ratatouille_nodes/state.py) and AssemblerConfig / StateConfig
+# (ratatouille.core.state_assembly, ratatouille.core.state). With `checkpoint` set the state's
+# shape and period (state.dt, state.history_steps, state.path_nodes_behind, state.path_nodes_ahead,
+# state.path_spacing) come from the checkpoint's contract; set one here only to repeat it
+# (a different value makes the node refuse to start). Only what differs from the defaults below.
 /**:
-  ros__parameters:
-    dt: 0.25                    # state period (s)
-    history_steps: 10
-    path_nodes_behind: 5
-    path_nodes_ahead: 20
-    path_spacing: 0.2           # m
-    pose_timeout: 0.5           # s: no state when the pose is older
-    command_timeout: 0.5        # s: an older executed command counts as zero (the Jackal stops)
-    tracks_timeout: 0.5         # s: tracks older than this are stale
-    require_tracks: true        # stale tracks -> no state (false: humans absent instead)
-    command_stamped: true       # executed commands are TwistStamped (false: Twist)
-    frame_id: base_link         # frame of the published state
-    world_frame: world          # expected frame of pose, path and tracks
-    tracks_topic: /ratatouille/tracks
-    odometry_topic: /vtr/odometry
-    path_topic: /vtr/loc_path
-    command_topic: platform/cmd_vel
-    state_topic: /ratatouille/state
+  ros__parameters: {}

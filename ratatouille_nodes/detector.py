@@ -12,13 +12,18 @@ Bad input never crashes the node and never produces output: a wrong encoding or 
 before any metadata, unparsable metadata, or an image whose partner never arrives (older than
 `pair_window` behind the newest image) gets a clear error, rate-limited to one per
 `error_period` seconds per kind.
+
+Parameters: :class:`DetectorParams` (``params/detector.yaml`` holds what differs).
 """
 
 from __future__ import annotations
 
 import math
+import pickle
 import time
 from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from rclpy.node import Node
@@ -26,9 +31,73 @@ from ratatouille_msgs.msg import PersonDetection, PersonDetectionArray
 from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
-from .common import LATCHED_QOS, SENSOR_QOS, declare, run_node
+from ratatouille.core import topics
+from ratatouille.core.messages import stamp_nanoseconds
+
+from .common import LATCHED_QOS, SENSOR_QOS, ParameterError, declare_config, run_node
 
 # torch and the model load in __init__ (the import alone takes a second)
+
+
+@dataclass(frozen=True)
+class DetectorParams:
+    """The detector node's parameters.
+
+    Parameters
+    ----------
+    checkpoint : str
+        Ours, or an official ``yolox_*.pth`` (then set ``model_name``).
+    model_name : str
+        Official checkpoints only: nano, tiny, s, m, l, x (COCO, person = class 0); "" for ours.
+    channels : str
+        Network input mode; "" = the checkpoint's own (official: gray = reflectivity x 3).
+    score_threshold : float
+        Objectness x person score, in [0, 1].
+    nms_iou : float
+        OpenCV NMS overlap, in (0, 1].
+    torch_threads : int
+        The node shares the CPU with the stack.
+    reflec_topic, range_topic, metadata_topic, detections_topic : str
+    frame_id : str
+        Frame of the detections; "" = the images' frame (os_sensor).
+    pair_tolerance : float
+        s: the reflectivity and range images of one scan share a stamp (to within this).
+    pair_window : float
+        s: an image whose partner has not come this far behind the newest image is dropped.
+    error_period : float
+        s: bad-input errors are logged at most this often (per kind).
+    """
+
+    checkpoint: str = "models/yolox_nano_person.pth"
+    model_name: str = ""
+    channels: str = ""
+    score_threshold: float = 0.4
+    nms_iou: float = 0.45
+    torch_threads: int = 1
+    reflec_topic: str = topics.REFLEC_IMAGE
+    range_topic: str = topics.RANGE_IMAGE
+    metadata_topic: str = topics.OUSTER_METADATA
+    detections_topic: str = topics.DETECTIONS
+    frame_id: str = ""
+    pair_tolerance: float = 0.001
+    pair_window: float = 0.3
+    error_period: float = 2.0
+
+    def __post_init__(self) -> None:
+        if not self.checkpoint:
+            raise ValueError("checkpoint is empty: give the detector's .pth file")
+        if not 0.0 <= self.score_threshold <= 1.0:
+            raise ValueError(f"score_threshold must be in [0, 1], got {self.score_threshold}")
+        if not 0.0 < self.nms_iou <= 1.0:
+            raise ValueError(f"nms_iou must be in (0, 1], got {self.nms_iou}")
+        if self.torch_threads < 1:
+            raise ValueError(f"torch_threads must be >= 1, got {self.torch_threads}")
+        if not (math.isfinite(self.pair_tolerance) and self.pair_tolerance >= 0.0):
+            raise ValueError(f"pair_tolerance must be >= 0 s, got {self.pair_tolerance}")
+        if not (math.isfinite(self.pair_window) and self.pair_window > 0.0):
+            raise ValueError(f"pair_window must be > 0 s, got {self.pair_window}")
+        if not self.error_period >= 0.0:
+            raise ValueError(f"error_period must be >= 0 s, got {self.error_period}")
 
 
 def image_array(msg: Image, expect_hw: tuple[int, int]) -> np.ndarray:
@@ -44,45 +113,50 @@ def image_array(msg: Image, expect_hw: tuple[int, int]) -> np.ndarray:
     return a.astype(np.uint16)
 
 
-def stamp_ns(stamp) -> int:
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-
-
 class DetectorNode(Node):
+    NAME = "detector"
+
     def __init__(self):
-        super().__init__("detector")
-        p = declare(self, checkpoint="models/yolox_nano_person.pth", model_name="", channels="",
-                    score_threshold=0.4, nms_iou=0.45, torch_threads=1,
-                    reflec_topic="/ouster/reflec_image", range_topic="/ouster/range_image",
-                    metadata_topic="/ouster/metadata", detections_topic="/ratatouille/detections",
-                    frame_id="", pair_tolerance=0.001, pair_window=0.3, error_period=2.0)
-        self.p = p
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, DetectorParams)
+        if not Path(p.checkpoint).is_file():
+            raise ParameterError("checkpoint", f"{p.checkpoint}: no such file")
         import torch
 
         from ratatouille.perception.detector import PersonDetector
         from ratatouille.perception.ouster import MetadataError, OusterMetadata
+        from ratatouille.perception.preprocess import CHANNEL_MODES
 
-        torch.set_num_threads(int(p["torch_threads"]))
+        if p.channels and p.channels not in CHANNEL_MODES:
+            raise ParameterError("channels", f"unknown channel mode {p.channels!r}: \"\" (the checkpoint's) or "
+                                             f"one of {CHANNEL_MODES}")
+        torch.set_num_threads(p.torch_threads)
         self._metadata_cls, self._metadata_error = OusterMetadata, MetadataError
-        kwargs = {"score_threshold": p["score_threshold"], "nms_iou": p["nms_iou"]}
-        if p["channels"]:
-            kwargs["channels"] = p["channels"]
-        self.detector = PersonDetector.from_checkpoint(p["checkpoint"], p["model_name"] or None, **kwargs)
+        kwargs = {"score_threshold": p.score_threshold, "nms_iou": p.nms_iou}
+        if p.channels:
+            kwargs["channels"] = p.channels
+        try:
+            self.detector = PersonDetector.from_checkpoint(p.checkpoint, p.model_name or None, **kwargs)
+        except (ValueError, RuntimeError, EOFError, pickle.UnpicklingError) as exc:
+            # not a checkpoint, not a YOLOX one, or model_name does not fit it
+            reason = (str(exc).splitlines()[0] if isinstance(exc, ValueError)
+                      else f"not a loadable PyTorch checkpoint ({type(exc).__name__})")
+            raise ParameterError("checkpoint", f"{p.checkpoint}: {reason}") from exc
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
         self._last_error: dict[str, float] = {}
-        self.pub = self.create_publisher(PersonDetectionArray, p["detections_topic"], SENSOR_QOS)
-        self.create_subscription(String, p["metadata_topic"], self._on_metadata, LATCHED_QOS)
-        self.create_subscription(Image, p["reflec_topic"], lambda m: self._on_image("reflec", m), SENSOR_QOS)
-        self.create_subscription(Image, p["range_topic"], lambda m: self._on_image("range", m), SENSOR_QOS)
+        self.pub = self.create_publisher(PersonDetectionArray, p.detections_topic, SENSOR_QOS)
+        self.create_subscription(String, p.metadata_topic, self._on_metadata, LATCHED_QOS)
+        self.create_subscription(Image, p.reflec_topic, lambda m: self._on_image("reflec", m), SENSOR_QOS)
+        self.create_subscription(Image, p.range_topic, lambda m: self._on_image("range", m), SENSOR_QOS)
         cfg = self.detector.model.config
         self.get_logger().info(f"YOLOX-{cfg.name} ({cfg.num_classes} classes, input '{self.detector.channels}') "
-                               f"from {p['checkpoint']}; waiting for {p['metadata_topic']}")
+                               f"from {p.checkpoint}; waiting for {p.metadata_topic}")
 
     def _error(self, kind: str, text: str) -> None:
         """Log ``text`` unless an error of the same ``kind`` was logged less than ``error_period`` ago."""
         now = time.monotonic()
-        if now - self._last_error.get(kind, -math.inf) >= float(self.p["error_period"]):
+        if now - self._last_error.get(kind, -math.inf) >= self.p.error_period:
             self._last_error[kind] = now
             self.get_logger().error(text)
 
@@ -90,7 +164,7 @@ class DetectorNode(Node):
         try:
             meta = self._metadata_cls.from_json(msg.data)
         except self._metadata_error as exc:
-            self._error("metadata", f"bad sensor metadata on {self.p['metadata_topic']}: {exc}; no detections "
+            self._error("metadata", f"bad sensor metadata on {self.p.metadata_topic}: {exc}; no detections "
                                     f"until valid metadata arrives")
             self.detector.clear_metadata()
             return
@@ -108,17 +182,17 @@ class DetectorNode(Node):
     def _on_image(self, kind: str, msg: Image) -> None:
         meta = self.detector.metadata
         if meta is None:
-            self._error("missing_metadata", f"no valid sensor metadata on {self.p['metadata_topic']} yet: "
+            self._error("missing_metadata", f"no valid sensor metadata on {self.p.metadata_topic} yet: "
                                             f"{kind} image dropped, no detections")
             return
         try:
             arr = image_array(msg, (meta.height, meta.width))
         except ValueError as exc:
-            self._error(f"image {kind}", f"{kind} image on {self.p[kind + '_topic']} rejected: {exc}")
+            self._error(f"image {kind}", f"{kind} image on {getattr(self.p, kind + '_topic')} rejected: {exc}")
             return
-        t = stamp_ns(msg.header.stamp)
+        t = stamp_nanoseconds(msg.header.stamp)
         other = "range" if kind == "reflec" else "reflec"
-        tol = int(float(self.p["pair_tolerance"]) * 1e9)
+        tol = int(self.p.pair_tolerance * 1e9)
         match = next((s for s in self.pending[other] if abs(s - t) <= tol), None)
         if match is None:
             self.pending[kind][t] = (arr, msg.header)
@@ -130,13 +204,13 @@ class DetectorNode(Node):
         self._detect(reflec, rng, msg.header)
 
     def _prune(self, newest: int) -> None:
-        window = int(float(self.p["pair_window"]) * 1e9)
+        window = int(self.p.pair_window * 1e9)
         for kind, box in self.pending.items():
             for s in [s for s in box if newest - s > window]:
                 box.pop(s)
                 self._error("unpaired", f"unpaired {kind} image at t={s * 1e-9:.3f} s: no "
                                         f"{'range' if kind == 'reflec' else 'reflectivity'} image with its stamp "
-                                        f"within {self.p['pair_window']} s; dropped, no detections")
+                                        f"within {self.p.pair_window} s; dropped, no detections")
             while len(box) > 8:
                 box.popitem(last=False)
 
@@ -148,7 +222,7 @@ class DetectorNode(Node):
             return
         out = PersonDetectionArray()
         out.header.stamp = header.stamp
-        out.header.frame_id = self.p["frame_id"] or header.frame_id or "os_sensor"
+        out.header.frame_id = self.p.frame_id or header.frame_id or "os_sensor"
         for box, score, pos in zip(found.boxes, found.scores, found.positions):
             if not np.all(np.isfinite(pos)):
                 continue            # a box with no range support cannot be placed

@@ -1,6 +1,6 @@
 """fake_jackal: a kinematic Jackal platform for simulation and tests.
 
-A thin shell around :class:`ratatouille.jackal.JackalModel`.
+A thin shell around :class:`ratatouille.runtime.jackal.JackalModel`.
 
 Subscribes ``platform/cmd_vel`` (geometry_msgs/TwistStamped, or Twist with
 ``use_stamped: false``; RELIABLE_QOS). Every ``1 / rate_hz`` s of the node clock
@@ -14,49 +14,58 @@ Jackal's controller does.
 from __future__ import annotations
 
 import math
-import sys
+from dataclasses import dataclass
 
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
-from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 
-from ratatouille.jackal import JackalConfig, JackalModel
+from ratatouille.core import topics
+from ratatouille.core.geometry import set_yaw
+from ratatouille.core.messages import twist_values
+from ratatouille.runtime.jackal import JackalConfig, JackalModel
 
-from .common import RELIABLE_QOS, SENSOR_QOS, declare, run_node, set_yaw, twist_values
+from .common import RELIABLE_QOS, SENSOR_QOS, declare_config, node_now, run_node
+
+
+@dataclass(frozen=True)
+class FakeJackalParams:
+    """The node's own parameters (the platform's limits are :class:`JackalConfig`'s)."""
+
+    cmd_topic: str = topics.PLATFORM_COMMAND
+    odom_topic: str = topics.WHEEL_ODOMETRY
+    use_stamped: bool = True
+    odom_frame: str = "odom"
+    base_frame: str = "base_link"
+    initial_pose: tuple = (0.0, 0.0, 0.0)
+    log_throttle_s: float = 2.0
+
+    def __post_init__(self) -> None:
+        if len(self.initial_pose) != 3 or not all(math.isfinite(x) for x in self.initial_pose):
+            raise ValueError(f"initial_pose must be 3 finite numbers (x, y, yaw), got {list(self.initial_pose)}")
 
 
 class FakeJackal(Node):
-    def __init__(self):
-        super().__init__("fake_jackal")
-        d = JackalConfig()
-        p = declare(self, cmd_topic="platform/cmd_vel", odom_topic="platform/odom", use_stamped=True,
-                    rate_hz=d.rate_hz, cmd_timeout=d.cmd_timeout, v_max=d.v_max, a_max=d.a_max,
-                    omega_max=d.omega_max, alpha_max=d.alpha_max, odom_frame="odom", base_frame="base_link",
-                    initial_pose=[0.0, 0.0, 0.0], log_throttle_s=2.0)
-        self.p = p
-        pose = list(p["initial_pose"])
-        if len(pose) != 3 or not all(math.isfinite(x) for x in pose):
-            raise ValueError(f"initial_pose must be 3 finite numbers (x, y, yaw), got {pose}")
-        self.model = JackalModel(JackalConfig(v_max=p["v_max"], a_max=p["a_max"], omega_max=p["omega_max"],
-                                              alpha_max=p["alpha_max"], cmd_timeout=p["cmd_timeout"],
-                                              rate_hz=p["rate_hz"]), pose=pose)
-        self.throttle = float(p["log_throttle_s"])
-        self.odom_pub = self.create_publisher(Odometry, p["odom_topic"], SENSOR_QOS)
-        self.create_subscription(TwistStamped if p["use_stamped"] else Twist, p["cmd_topic"], self._on_cmd,
-                                 RELIABLE_QOS)
-        self.create_timer(1.0 / p["rate_hz"], self._on_timer)
-        self.get_logger().info(
-            f"{p['cmd_topic']} ({'TwistStamped' if p['use_stamped'] else 'Twist'}) -> {p['odom_topic']} at "
-            f"{p['rate_hz']} Hz; limits v {p['v_max']} m/s, a {p['a_max']} m/s^2, omega {p['omega_max']} rad/s, "
-            f"alpha {p['alpha_max']} rad/s^2, timeout {p['cmd_timeout']} s")
+    NAME = "fake_jackal"
 
-    def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+    def __init__(self):
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, FakeJackalParams)
+        limits = declare_config(self, JackalConfig)
+        self.model = JackalModel(limits, pose=list(p.initial_pose))
+        self.throttle = p.log_throttle_s
+        self.odom_pub = self.create_publisher(Odometry, p.odom_topic, SENSOR_QOS)
+        self.create_subscription(TwistStamped if p.use_stamped else Twist, p.cmd_topic, self._on_cmd,
+                                 RELIABLE_QOS)
+        self.create_timer(1.0 / limits.rate_hz, self._on_timer)
+        self.get_logger().info(
+            f"{p.cmd_topic} ({'TwistStamped' if p.use_stamped else 'Twist'}) -> {p.odom_topic} at "
+            f"{limits.rate_hz} Hz; limits v {limits.v_max} m/s, a {limits.a_max} m/s^2, omega {limits.omega_max} "
+            f"rad/s, alpha {limits.alpha_max} rad/s^2, timeout {limits.cmd_timeout} s")
 
     def _on_cmd(self, msg) -> None:
         v, w = twist_values(msg)
-        if not self.model.command(v, w, self._now()):
+        if not self.model.command(v, w, node_now(self)):
             self.get_logger().error(f"non-finite command ignored (v={v}, omega={w})",
                                     throttle_duration_sec=self.throttle)
 
@@ -70,8 +79,8 @@ class FakeJackal(Node):
         m = self.model
         msg = Odometry()
         msg.header.stamp = now.to_msg()
-        msg.header.frame_id = self.p["odom_frame"]
-        msg.child_frame_id = self.p["base_frame"]
+        msg.header.frame_id = self.p.odom_frame
+        msg.child_frame_id = self.p.base_frame
         msg.pose.pose.position.x, msg.pose.pose.position.y = float(m.pose[0]), float(m.pose[1])
         set_yaw(msg.pose.pose.orientation, m.yaw)
         msg.twist.twist.linear.x, msg.twist.twist.angular.z = float(m.v), float(m.omega)
@@ -79,11 +88,7 @@ class FakeJackal(Node):
 
 
 def main() -> int:
-    try:
-        return run_node(FakeJackal)
-    except (ValueError, ParameterException) as exc:
-        print(f"fake_jackal: refusing to start: {exc}", file=sys.stderr)
-        return 2
+    return run_node(FakeJackal)
 
 
 if __name__ == "__main__":

@@ -4,10 +4,13 @@ Subscribes to the localised pose and the taught path, publishes a
 geometry_msgs/Twist on `/vtr/command` (unstamped, as VT&R3 does) at `rate_hz`.
 It stops (publishes zero) when the pose is older than `pose_timeout` or no path
 has arrived: a robot that loses its inputs stops.
+
+Parameters: :class:`MPCParams` (``params/mpc.yaml`` holds what differs).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -15,11 +18,51 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 
-from ratatouille.paths import PathPolyline
+from ratatouille.core import topics
+from ratatouille.core.messages import polyline_of_path, pose_of_odometry
+from ratatouille.core.paths import PathPolyline
+from ratatouille.sim.config import SimConfig
 from ratatouille.sim.mpc import PathTrackingMPC
-from ratatouille.sim.world import SimConfig
 
-from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare, polyline_of_path, pose_of_odometry, run_node
+from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare_config, run_node
+
+
+@dataclass(frozen=True)
+class MPCParams:
+    """The MPC node's parameters (the tracker itself is :class:`PathTrackingMPC`).
+
+    Parameters
+    ----------
+    rate_hz : float
+        Command rate, node clock (VT&R3's control period is 100 ms).
+    pose_timeout : float
+        s: stop when the localised pose is older than this.
+    horizon : int
+        Planned steps of the simulator's control period (0.25 s).
+    v_ref : float
+        Cruise speed along the path, m/s.
+    v_max, omega_max : float
+        Command limits, m/s and rad/s (the simulated robot's, :class:`SimConfig`).
+    pose_topic, path_topic, command_topic : str
+    """
+
+    rate_hz: float = 10.0
+    pose_timeout: float = 0.5
+    horizon: int = 16
+    v_ref: float = 1.0
+    v_max: float = 1.0
+    omega_max: float = 1.0
+    pose_topic: str = topics.LOCALISED_POSE
+    path_topic: str = topics.TAUGHT_PATH
+    command_topic: str = topics.MPC_COMMAND
+
+    def __post_init__(self) -> None:
+        for name in ("rate_hz", "pose_timeout", "v_ref", "v_max", "omega_max"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a finite number > 0, got {value}")
+        if self.horizon < 1:
+            raise ValueError(f"horizon must be >= 1 step, got {self.horizon}")
 
 
 @dataclass
@@ -33,19 +76,19 @@ class TrackerView:
 
 
 class MPCNode(Node):
+    NAME = "mpc"
+
     def __init__(self):
-        super().__init__("mpc")
-        p = declare(self, rate_hz=10.0, pose_timeout=0.5, horizon=16, v_ref=1.0, v_max=1.0, omega_max=1.0,
-                    pose_topic="/vtr/odometry", path_topic="/vtr/loc_path", command_topic="/vtr/command")
-        self.p = p
-        self.mpc = PathTrackingMPC(SimConfig(v_max=p["v_max"], omega_max=p["omega_max"]), horizon=p["horizon"],
-                                   v_ref=p["v_ref"])
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, MPCParams)
+        self.mpc = PathTrackingMPC(SimConfig(v_max=p.v_max, omega_max=p.omega_max), horizon=p.horizon,
+                                   v_ref=p.v_ref)
         self.view: TrackerView | None = None
         self.pose_time = None
-        self.pub = self.create_publisher(Twist, p["command_topic"], RELIABLE_QOS)
-        self.create_subscription(Odometry, p["pose_topic"], self._on_pose, SENSOR_QOS)
-        self.create_subscription(PathMsg, p["path_topic"], self._on_path, LATCHED_QOS)
-        self.create_timer(1.0 / p["rate_hz"], self._on_timer)
+        self.pub = self.create_publisher(Twist, p.command_topic, RELIABLE_QOS)
+        self.create_subscription(Odometry, p.pose_topic, self._on_pose, SENSOR_QOS)
+        self.create_subscription(PathMsg, p.path_topic, self._on_path, LATCHED_QOS)
+        self.create_timer(1.0 / p.rate_hz, self._on_timer)
 
     def _on_path(self, msg: PathMsg) -> None:
         try:
@@ -71,7 +114,7 @@ class MPCNode(Node):
     def _on_timer(self) -> None:
         cmd = Twist()
         now = self.get_clock().now()
-        fresh = self.pose_time is not None and (now - self.pose_time).nanoseconds * 1e-9 <= self.p["pose_timeout"]
+        fresh = self.pose_time is not None and (now - self.pose_time).nanoseconds * 1e-9 <= self.p.pose_timeout
         if self.view is None or not fresh:
             self.get_logger().warn("no fresh pose or no taught path: stopping", throttle_duration_sec=2.0)
         else:

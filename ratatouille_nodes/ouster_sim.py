@@ -12,6 +12,7 @@ import numpy as np
 from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
+from ratatouille.core import topics
 from ratatouille.perception.ouster import synthetic_os0_128
 from ratatouille.perception.render import Renderer, SensorModel, world_scene_for
 
@@ -40,9 +41,9 @@ class SimOuster:
         self.scene_of = world_scene_for(world, int(env_seed), self.renderer.ground_z)
         self.rng = np.random.default_rng(int(env_seed) + 1)
         self.frame_id = frame_id
-        self.meta_pub = node.create_publisher(String, "/ouster/metadata", LATCHED_QOS)
-        self.reflec_pub = node.create_publisher(Image, "/ouster/reflec_image", SENSOR_QOS)
-        self.range_pub = node.create_publisher(Image, "/ouster/range_image", SENSOR_QOS)
+        self.meta_pub = node.create_publisher(String, topics.OUSTER_METADATA, LATCHED_QOS)
+        self.reflec_pub = node.create_publisher(Image, topics.REFLEC_IMAGE, SENSOR_QOS)
+        self.range_pub = node.create_publisher(Image, topics.RANGE_IMAGE, SENSOR_QOS)
         self.meta_pub.publish(String(data=self.meta.to_json()))
 
     def _image(self, arr: np.ndarray, stamp) -> Image:

@@ -3,7 +3,7 @@
 Subscribes to `/ratatouille/state` (ratatouille_msgs/PolicyState); for each fresh, well-formed
 state it runs the model loaded from `checkpoint` (a policy file, see
 :func:`ratatouille.policy.load_policy`), picks the most probable candidate chunk, turns it into
-this step's command with :class:`ratatouille.chunk_execution.ChunkExecutor` (receding horizon
+this step's command with :class:`ratatouille.core.chunk_execution.ChunkExecutor` (receding horizon
 by default, `execution_mode: ensemble` for temporal ensembling) and publishes
 `/ratatouille/policy/cmd_vel` (TwistStamped, frame `base_link`) and
 `/ratatouille/policy/action_chunk` (ActionChunk, stamped with the state's stamp).
@@ -17,33 +17,63 @@ The node never exits on bad input.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import torch
 from geometry_msgs.msg import TwistStamped
 from rclpy.node import Node
 from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg
 
-from ratatouille.chunk_execution import ChunkExecutionConfig, ChunkExecutor
+from ratatouille.core import topics
+from ratatouille.core.chunk_execution import MODES, ChunkExecutionConfig, ChunkExecutor
+from ratatouille.core.contract import SHIPPED_POLICY
+from ratatouille.core.messages import policy_state_from_msg, stamp_seconds
+from ratatouille.core.state import collate_states, empty_state
 from ratatouille.policy import load_policy
-from ratatouille.state import empty_state
-from ratatouille.state import collate_states
 
-from .common import RELIABLE_QOS, declare, policy_state_from_msg, run_node, stamp_seconds
+from .common import RELIABLE_QOS, declare_config, node_now, run_node
+
+
+@dataclass(frozen=True)
+class PolicyNodeParams:
+    """The node's parameters; the period comes from the checkpoint (its state contract)."""
+
+    checkpoint: str = SHIPPED_POLICY
+    execution_mode: str = "receding"    # or "ensemble" (ratatouille.core.chunk_execution)
+    ensemble_m: float = 0.1
+    state_timeout: float = 0.5
+    watchdog_rate_hz: float = 20.0
+    frame_id: str = "base_link"
+    torch_threads: int = 1
+    state_topic: str = topics.STATE
+    cmd_topic: str = topics.POLICY_COMMAND
+    chunk_topic: str = topics.POLICY_CHUNK
+
+    def __post_init__(self) -> None:
+        if self.execution_mode not in MODES:
+            raise ValueError(f"execution_mode must be one of {MODES}, got {self.execution_mode!r}")
+        if not self.ensemble_m >= 0:
+            raise ValueError(f"ensemble_m must be >= 0, got {self.ensemble_m}")
+        if not self.state_timeout > 0:
+            raise ValueError(f"state_timeout must be > 0, got {self.state_timeout}")
+        if not self.watchdog_rate_hz > 0:
+            raise ValueError(f"watchdog_rate_hz must be > 0, got {self.watchdog_rate_hz}")
+        if self.torch_threads < 1:
+            raise ValueError(f"torch_threads must be >= 1, got {self.torch_threads}")
 
 
 class PolicyNode(Node):
+    NAME = "policy"
+
     def __init__(self):
-        super().__init__("policy")
-        p = declare(self, checkpoint="models/ratatouille_cpu.pt", execution_mode="receding", ensemble_m=0.1,
-                    state_timeout=0.5, watchdog_rate_hz=20.0, frame_id="base_link", torch_threads=1,
-                    state_topic="/ratatouille/state", cmd_topic="/ratatouille/policy/cmd_vel",
-                    chunk_topic="/ratatouille/policy/action_chunk")
-        self.p = p
-        torch.set_num_threads(max(1, int(p["torch_threads"])))
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, PolicyNodeParams)
+        torch.set_num_threads(p.torch_threads)
         self.policy = None
         self.load_error = ""
         try:
-            self.policy = load_policy(p["checkpoint"])
+            self.policy = load_policy(p.checkpoint)
         except Exception as exc:   # CheckpointError and anything else: stay up, publish zeros
             self.load_error = f"{exc.__class__.__name__}: {exc}"
             self.get_logger().error(f"policy not loaded, publishing only zero commands: {self.load_error}")
@@ -53,30 +83,26 @@ class PolicyNode(Node):
             # not on the first state while the robot waits.
             for _ in range(3):
                 self.policy.predict_action_chunk(empty_state(c.state))
-            self.get_logger().info(f"policy loaded from {p['checkpoint']}: head {c.head}, H = {c.horizon}, "
-                                   f"execution {p['execution_mode']}")
-        dt = self.policy.config.state.dt if self.policy is not None else 0.25
-        try:
-            exec_cfg = ChunkExecutionConfig(mode=p["execution_mode"], ensemble_m=p["ensemble_m"], dt=dt)
-        except ValueError as exc:
-            self.get_logger().error(f"bad execution parameters ({exc}): using receding horizon")
-            exec_cfg = ChunkExecutionConfig(dt=dt)
-        self.executor_ = ChunkExecutor(exec_cfg)
+            s = c.state
+            self.get_logger().info(f"policy loaded from {p.checkpoint}: head {c.head}, H = {c.horizon}, "
+                                   f"execution {p.execution_mode}; expects states every {s.dt} s with "
+                                   f"{s.history_steps} history steps and {s.path_nodes_behind} + "
+                                   f"{s.path_nodes_ahead} path nodes every {s.path_spacing} m")
+        period = {"dt": self.policy.config.state.dt} if self.policy is not None else {}
+        self.executor_ = ChunkExecutor(ChunkExecutionConfig(mode=p.execution_mode, ensemble_m=p.ensemble_m,
+                                                            **period))
         self.last_good_stamp: float | None = None   # header stamp of the last state acted on
         self.stopped = True
-        self.cmd_pub = self.create_publisher(TwistStamped, p["cmd_topic"], RELIABLE_QOS)
-        self.chunk_pub = self.create_publisher(ActionChunk, p["chunk_topic"], RELIABLE_QOS)
-        self.create_subscription(PolicyStateMsg, p["state_topic"], self._on_state, RELIABLE_QOS)
-        self.create_timer(1.0 / p["watchdog_rate_hz"], self._on_watchdog)
+        self.cmd_pub = self.create_publisher(TwistStamped, p.cmd_topic, RELIABLE_QOS)
+        self.chunk_pub = self.create_publisher(ActionChunk, p.chunk_topic, RELIABLE_QOS)
+        self.create_subscription(PolicyStateMsg, p.state_topic, self._on_state, RELIABLE_QOS)
+        self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog)
 
     # ------------------------------------------------------------------ helpers
-    def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
-
     def _publish(self, v: float, omega: float) -> None:
         msg = TwistStamped()
         msg.header.stamp = self.get_clock().now().to_msg()
-        msg.header.frame_id = self.p["frame_id"]
+        msg.header.frame_id = self.p.frame_id
         msg.twist.linear.x, msg.twist.angular.z = float(v), float(omega)
         self.cmd_pub.publish(msg)
 
@@ -107,9 +133,9 @@ class PolicyNode(Node):
                                     throttle_duration_sec=2.0)
             return
         stamp = stamp_seconds(msg.header.stamp)
-        age = self._now() - stamp
-        if age > self.p["state_timeout"]:
-            self._stop("stale", f"state is stale ({age:.2f} s old > {self.p['state_timeout']} s)")
+        age = node_now(self) - stamp
+        if age > self.p.state_timeout:
+            self._stop("stale", f"state is stale ({age:.2f} s old > {self.p.state_timeout} s)")
             return
         try:
             state = policy_state_from_msg(msg)
@@ -154,9 +180,9 @@ class PolicyNode(Node):
                 self._publish(0.0, 0.0)
                 self.get_logger().warn("waiting for a fresh state: zero command", throttle_duration_sec=5.0)
             return
-        age = self._now() - self.last_good_stamp
-        if age > self.p["state_timeout"]:
-            self._stop("timeout", f"no fresh state for {age:.2f} s (> {self.p['state_timeout']} s)")
+        age = node_now(self) - self.last_good_stamp
+        if age > self.p.state_timeout:
+            self._stop("timeout", f"no fresh state for {age:.2f} s (> {self.p.state_timeout} s)")
 
 
 def main() -> int:

@@ -3,32 +3,32 @@
 A thin shell around :class:`ratatouille.bags.writer.BagWriter`. It subscribes to every
 configured topic with ``raw=True`` (the CDR bytes go into the bag untouched), stamps each
 message with its receipt time on the node clock (sim time with ``use_sim_time``, as
-``ros2 bag record --use-sim-time``), and checkpoints the bag every ``flush_period`` wall
+``ros2 bag record --use-sim-time``), and checkpoints the bag every ``flush_period_s`` wall
 seconds so that a SIGKILL loses at most that much. Images (``record_images``) are kept one
 in ``image_decimation``. A write error (full disk) is logged once with the bag's path and the
 node exits with code 1; the bag stays readable up to its last checkpoint. Ctrl-C closes the
-bag cleanly.
+bag cleanly. The bag is created once every parameter is accepted: a refused start (exit code 2)
+leaves none behind.
 
-Parameters: ``params/recorder.yaml``.
+Parameters: :class:`RecorderParams` (``params/recorder.yaml`` holds what differs).
 """
 
 from __future__ import annotations
 
 import importlib
-import sys
+import math
+from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 
 import rclpy
-from rclpy.exceptions import ParameterException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
-from ratatouille.bags.topics import IMAGE_TOPICS, TOPICS, topic_spec
 from ratatouille.bags.writer import BagWriteError, BagWriter
+from ratatouille.core.topics import IMAGE_TOPICS, TOPICS, topic_spec
 
-from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare, run_node
-
-QOS = {"sensor": SENSOR_QOS, "reliable": RELIABLE_QOS, "latched": LATCHED_QOS}
+from .common import QOS_BY_NAME, ParameterError, declare_config, refuse, run_node
 
 
 def message_class(msgtype: str):
@@ -37,36 +37,103 @@ def message_class(msgtype: str):
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
+@dataclass(frozen=True)
+class RecorderParams:
+    """The recorder's parameters.
+
+    Parameters
+    ----------
+    bag : str
+        Bag directory, must not exist; "" = ``runs/bags/rat_YYYYmmdd_HHMMSS``.
+    topics : tuple of str
+        Topics of the table in :mod:`ratatouille.core.topics` (which gives types and QoS);
+        default: all of :data:`~ratatouille.core.topics.TOPICS`.
+    extra_topics : tuple of str
+        More topics, as ``NAME:pkg/msg/Type`` (RELIABLE subscription).
+    record_images : bool
+        Also record ``image_topics``, decimated.
+    image_topics : tuple of str
+        Default: :data:`~ratatouille.core.topics.IMAGE_TOPICS` (the Ouster images).
+    image_decimation : int
+        Keep one image in this many (5: 10 Hz -> 2 Hz).
+    split_size_mb : float
+        New file past this size; 0 = never.
+    split_duration_s : float
+        New file past this span of message time; 0 = never.
+    flush_period_s : float
+        Wall seconds between checkpoints: what a SIGKILL can lose.
+    """
+
+    bag: str = ""
+    topics: tuple[str, ...] = tuple(t.name for t in TOPICS)
+    extra_topics: tuple[str, ...] = ()
+    record_images: bool = False
+    image_topics: tuple[str, ...] = tuple(t.name for t in IMAGE_TOPICS)
+    image_decimation: int = 5
+    split_size_mb: float = 0.0
+    split_duration_s: float = 0.0
+    flush_period_s: float = 1.0
+
+    def __post_init__(self) -> None:
+        for item in self.extra_topics:
+            name, sep, msgtype = item.rpartition(":")
+            if not (sep and name and msgtype.count("/") == 2):
+                raise ValueError(f"extra_topics entry {item!r} is not NAME:pkg/msg/Type")
+        if self.image_decimation < 1:
+            raise ValueError(f"image_decimation must be >= 1, got {self.image_decimation}")
+        for name in ("split_size_mb", "split_duration_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be >= 0 (0 = never split), got {value}")
+        if not (math.isfinite(self.flush_period_s) and self.flush_period_s > 0):
+            raise ValueError(f"flush_period_s must be > 0 s, got {self.flush_period_s}")
+
+
 class Recorder(Node):
+    NAME = "recorder"
+
     def __init__(self):
-        super().__init__("recorder")
-        p = declare(self, bag="", topics=[t.name for t in TOPICS], extra_topics=[""], record_images=False,
-                    image_topics=[t.name for t in IMAGE_TOPICS], image_decimation=5, split_size_mb=0.0,
-                    split_duration_s=0.0, flush_period_s=1.0)
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, RecorderParams)
         self.exit_code = 0
-        specs = [topic_spec(name) for name in p["topics"] if name]
-        # extra_topics: "NAME:TYPE" for topics the table does not know (RELIABLE subscription).
-        for item in p["extra_topics"]:
-            if item:
-                name, sep, msgtype = item.rpartition(":")
-                if not sep:
-                    raise ValueError(f"extra_topics entry {item!r} is not NAME:pkg/msg/Type")
+        self._closed = False
+        try:
+            specs = [topic_spec(name) for name in p.topics if name]
+            # extra_topics: "NAME:TYPE" for topics the table does not know (RELIABLE subscription).
+            for item in p.extra_topics:
+                name, _, msgtype = item.rpartition(":")
                 specs.append(topic_spec(name, msgtype))
-        images = [topic_spec(name) for name in p["image_topics"] if name] if p["record_images"] else []
-        if p["image_decimation"] < 1:
-            raise ValueError(f"image_decimation must be >= 1, got {p['image_decimation']}")
-        self.decimation = {t.name: int(p["image_decimation"]) for t in images}
+        except ValueError as exc:
+            raise ParameterError("topics", str(exc)) from exc
+        try:
+            images = [topic_spec(name) for name in p.image_topics if name] if p.record_images else []
+        except ValueError as exc:
+            raise ParameterError("image_topics", str(exc)) from exc
+        self.specs = specs + images
+        try:
+            self.classes = {t.name: message_class(t.msgtype) for t in self.specs}
+        except (ImportError, AttributeError, ValueError) as exc:
+            raise ParameterError("extra_topics", f"unknown message type: {exc}") from exc
+        self.decimation = {t.name: p.image_decimation for t in images}
         self.seen = {t.name: 0 for t in images}
         self.early: list = []
-        bag = p["bag"] or f"runs/bags/rat_{datetime.now():%Y%m%d_%H%M%S}"
-        self.writer = BagWriter(bag, specs + images, split_size=int(p["split_size_mb"] * 1e6),
-                                split_duration=p["split_duration_s"], flush_period=p["flush_period_s"],
+        self.bag = Path(p.bag or f"runs/bags/rat_{datetime.now():%Y%m%d_%H%M%S}")
+        if self.bag.exists():
+            raise ParameterError("bag", f"{self.bag} exists already: not overwriting a bag")
+        self.writer: BagWriter | None = None
+
+    def start(self) -> None:
+        """Create the bag and subscribe (once the node's parameters are all accepted: a refused
+        start leaves no bag behind)."""
+        p = self.p
+        self.writer = BagWriter(self.bag, self.specs, split_size=int(p.split_size_mb * 1e6),
+                                split_duration=p.split_duration_s, flush_period=p.flush_period_s,
                                 custom_data={"recorder": "ratatouille_nodes.recorder"})
-        for spec in specs + images:
-            self.create_subscription(message_class(spec.msgtype), spec.name, self._callback(spec.name),
-                                     QOS[spec.qos], raw=True)
-        self.create_timer(p["flush_period_s"], self._flush)
-        self.get_logger().info(f"recording {len(specs) + len(images)} topics to {Path(bag).resolve()}")
+        for spec in self.specs:
+            self.create_subscription(self.classes[spec.name], spec.name, self._callback(spec.name),
+                                     QOS_BY_NAME[spec.qos], raw=True)
+        self.create_timer(p.flush_period_s, self._flush)
+        self.get_logger().info(f"recording {len(self.specs)} topics to {self.bag.resolve()}")
 
     def _callback(self, topic: str):
         decimation = self.decimation.get(topic, 1)
@@ -107,7 +174,11 @@ class Recorder(Node):
         self.exit_code = 1
         rclpy.try_shutdown()
 
-    def destroy_node(self) -> None:
+    def close(self) -> None:
+        """Close the bag (once); a failure to write its last part is logged and sets exit code 1."""
+        if self._closed or self.writer is None:
+            return
+        self._closed = True
         try:
             self.writer.close()
             if not self.writer.failed:
@@ -115,15 +186,34 @@ class Recorder(Node):
         except BagWriteError as exc:
             self.get_logger().error(str(exc.strerror or exc))
             self.exit_code = 1
+
+    def destroy_node(self) -> None:
+        if hasattr(self, "writer"):     # not when __init__ refused the parameters
+            self.close()
         super().destroy_node()
 
 
-def main() -> int:
+def record(node: Recorder) -> int:
+    """Create the bag, spin until Ctrl-C or a write failure, then close the bag (the exit code
+    counts a failure to write its last part too)."""
     try:
-        return run_node(Recorder)
-    except (ValueError, ParameterException, FileExistsError) as exc:
-        print(f"recorder: refusing to start: {exc}", file=sys.stderr)
-        return 2
+        node.start()
+    except OSError as exc:              # created since __init__ looked, or not writable
+        node.exit_code = refuse(node.get_name(), f"bag: {exc}")
+        return node.exit_code
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.close()
+    return node.exit_code
+
+
+def main() -> int:
+    return run_node(Recorder, run=record)
 
 
 if __name__ == "__main__":

@@ -1,12 +1,19 @@
-"""state: tracks + localised pose + taught path + executed commands -> the policy state, every 0.25 s.
+"""state: tracks + localised pose + taught path + executed commands -> the policy state, every period.
 
 Subscribes to `/ratatouille/tracks` (TrackedHumanArray, frame `world`), `/vtr/odometry`
 (Odometry, frame `world`), `/vtr/loc_path` (Path, latched) and the executed command
-`platform/cmd_vel` (TwistStamped, or Twist with `command_stamped: false`); every `dt` it runs
-:meth:`ratatouille.state_assembly.StateAssembler.assemble` (which calls the core library's
+`platform/cmd_vel` (TwistStamped, or Twist with `command_stamped: false`); every `state.dt` it runs
+:meth:`ratatouille.core.state_assembly.StateAssembler.assemble` (which calls the core library's
 `build_state`) and publishes `/ratatouille/state` (ratatouille_msgs/PolicyState, frame
 `base_link`, stamped with the tick time). When an input is missing or stale it publishes
 nothing and logs why (rate-limited); the policy node's watchdog then stops the robot.
+
+The state's shape and period (`state.*`: dt, history_steps, path_nodes_behind, path_nodes_ahead,
+path_spacing) belong to the policy checkpoint the node serves: with `checkpoint` set, the node
+reads the checkpoint's state contract (:mod:`ratatouille.core.contract`, a JSON file beside it,
+no torch) and builds its states to it; a `state.*` parameter that disagrees with the contract
+makes the node refuse to start, naming each field. Without `checkpoint` (MPC data collection)
+the `state.*` parameters are used as given.
 
 Poses and tracks are timed by their header stamps (receipt time when unstamped), commands by
 their receipt time, all on the node clock (sim time with `use_sim_time`).
@@ -14,51 +21,79 @@ their receipt time, all on the node clock (sim time with `use_sim_time`).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry, Path as PathMsg
 from rclpy.node import Node
 from ratatouille_msgs.msg import PolicyState as PolicyStateMsg, TrackedHumanArray
 
-from ratatouille.state import StateConfig
-from ratatouille.state_assembly import AssemblerConfig, StateAssembler
+from ratatouille.core import topics
+from ratatouille.core.contract import ContractError, read_contract, state_mismatches
+from ratatouille.core.messages import (policy_state_to_msg, polyline_of_path, pose_of_odometry, stamp_seconds,
+                                       twist_values)
+from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 
-from .common import (LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare, policy_state_to_msg, polyline_of_path,
-                     pose_of_odometry, run_node, stamp_seconds, twist_values)
+from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, ParameterError, declare_config, node_now, run_node
+
+
+@dataclass(frozen=True)
+class StateNodeParams:
+    """The node's own parameters (timeouts and the state's shape are :class:`AssemblerConfig`'s)."""
+
+    checkpoint: str = ""            # the policy checkpoint these states are for ("" = none)
+    command_stamped: bool = True
+    frame_id: str = "base_link"
+    world_frame: str = "world"
+    tracks_topic: str = topics.TRACKS
+    odometry_topic: str = topics.LOCALISED_POSE
+    path_topic: str = topics.TAUGHT_PATH
+    command_topic: str = topics.PLATFORM_COMMAND
+    state_topic: str = topics.STATE
 
 
 class StateNode(Node):
-    def __init__(self):
-        super().__init__("state")
-        p = declare(self, dt=0.25, history_steps=10, path_nodes_behind=5, path_nodes_ahead=20, path_spacing=0.2,
-                    pose_timeout=0.5, command_timeout=0.5, tracks_timeout=0.5, require_tracks=True,
-                    command_stamped=True, frame_id="base_link", world_frame="world",
-                    tracks_topic="/ratatouille/tracks", odometry_topic="/vtr/odometry",
-                    path_topic="/vtr/loc_path", command_topic="platform/cmd_vel", state_topic="/ratatouille/state")
-        self.p = p
-        self.assembler = StateAssembler(AssemblerConfig(
-            state=StateConfig(path_nodes_behind=p["path_nodes_behind"], path_nodes_ahead=p["path_nodes_ahead"],
-                              path_spacing=p["path_spacing"], history_steps=p["history_steps"], dt=p["dt"]),
-            pose_timeout=p["pose_timeout"], command_timeout=p["command_timeout"],
-            tracks_timeout=p["tracks_timeout"], require_tracks=p["require_tracks"]))
-        self.pub = self.create_publisher(PolicyStateMsg, p["state_topic"], RELIABLE_QOS)
-        self.create_subscription(TrackedHumanArray, p["tracks_topic"], self._on_tracks, RELIABLE_QOS)
-        self.create_subscription(Odometry, p["odometry_topic"], self._on_odometry, SENSOR_QOS)
-        self.create_subscription(PathMsg, p["path_topic"], self._on_path, LATCHED_QOS)
-        self.create_subscription(TwistStamped if p["command_stamped"] else Twist, p["command_topic"],
-                                 self._on_command, RELIABLE_QOS)
-        self.create_timer(p["dt"], self._on_timer)
-        self._last_reason = ""
+    NAME = "state"
 
-    def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+    def __init__(self):
+        super().__init__(self.NAME)
+        p = self.p = declare_config(self, StateNodeParams)
+        contract = None
+        if p.checkpoint:
+            try:
+                contract = read_contract(p.checkpoint)
+            except ContractError as exc:
+                raise ParameterError("checkpoint", str(exc)) from None
+        # The checkpoint's contract is the default; a parameter may only repeat it.
+        config = declare_config(self, AssemblerConfig, defaults={"state": contract.state} if contract else None)
+        if contract is not None:
+            wrong = state_mismatches(contract.state, config.state)
+            if wrong:
+                raise ParameterError(", ".join(f"state.{name}" for name, _, _ in wrong), "; ".join(
+                    f"state.{name} is {given!r}, checkpoint {p.checkpoint} was trained with {want!r}"
+                    for name, want, given in wrong))
+        self.assembler = StateAssembler(config)
+        self.pub = self.create_publisher(PolicyStateMsg, p.state_topic, RELIABLE_QOS)
+        self.create_subscription(TrackedHumanArray, p.tracks_topic, self._on_tracks, RELIABLE_QOS)
+        self.create_subscription(Odometry, p.odometry_topic, self._on_odometry, SENSOR_QOS)
+        self.create_subscription(PathMsg, p.path_topic, self._on_path, LATCHED_QOS)
+        self.create_subscription(TwistStamped if p.command_stamped else Twist, p.command_topic,
+                                 self._on_command, RELIABLE_QOS)
+        self.create_timer(config.state.dt, self._on_timer)
+        self._last_reason = ""
+        s = config.state
+        self.get_logger().info(
+            f"states every {s.dt} s: {s.history_steps} history steps, {s.path_nodes_behind} + "
+            f"{s.path_nodes_ahead} path nodes every {s.path_spacing} m "
+            + (f"(contract of {p.checkpoint})" if contract else "(parameters; no checkpoint)"))
 
     def _stamp_or_now(self, stamp) -> float:
         t = stamp_seconds(stamp)
-        return t if t > 0 else self._now()
+        return t if t > 0 else node_now(self)
 
     def _check_frame(self, what: str, frame: str) -> bool:
-        if frame and frame != self.p["world_frame"]:
-            self.get_logger().error(f"{what} in frame '{frame}', expected '{self.p['world_frame']}': ignored",
+        if frame and frame != self.p.world_frame:
+            self.get_logger().error(f"{what} in frame '{frame}', expected '{self.p.world_frame}': ignored",
                                     throttle_duration_sec=2.0)
             return False
         return True
@@ -85,7 +120,7 @@ class StateNode(Node):
 
     def _on_command(self, msg) -> None:
         try:
-            self.assembler.update_command(self._now(), *twist_values(msg))
+            self.assembler.update_command(node_now(self), *twist_values(msg))
         except ValueError as exc:
             self.get_logger().error(f"{exc}: ignored", throttle_duration_sec=2.0)
 
@@ -115,7 +150,7 @@ class StateNode(Node):
             self._last_reason = ""
         msg = PolicyStateMsg()
         msg.header.stamp = now.to_msg()
-        msg.header.frame_id = self.p["frame_id"]
+        msg.header.frame_id = self.p.frame_id
         policy_state_to_msg(result.state, msg)
         self.pub.publish(msg)
 

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from ratatouille.middleware import dds_environment
+from ratatouille.runtime.middleware import dds_environment
 
 dds_environment()   # the probe in this process uses the stack's Fast DDS profile too
 rclpy = pytest.importorskip("rclpy")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ratatouille.dataset import DatasetWriter
-from ratatouille.paths import circle_path, straight_path
-from ratatouille.state import PolicyState, StateConfig, build_state
+from ratatouille.learn.dataset import DatasetWriter
+from ratatouille.core.paths import circle_path, straight_path
+from ratatouille.core.state import PolicyState, StateConfig, build_state
 
 
 def random_state(rng: np.random.Generator, n_humans: int, config: StateConfig = StateConfig(),

@@ -17,13 +17,14 @@ import pytest
 from rosbags.highlevel import AnyReader
 
 from ratatouille.bags.cli import extract_many, summary_lines
-from ratatouille.bags.expert_joy import joy_for_command, joy_released
-from ratatouille.bags.extract import SOURCE_EXPERT, SOURCE_MPC, ExtractConfig, extract_bag
-from ratatouille.bags.topics import TOPICS
+from ratatouille.sim.expert_joy import joy_for_command, joy_released
+from ratatouille.bags.extract import ExtractConfig, extract_bag
+from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
+from ratatouille.core.topics import TOPICS
 from ratatouille.bags.types import MSG_DIR, typestore
 from ratatouille.bags.writer import BagWriteError, BagWriter
-from ratatouille.mux import JoyMapping, MuxConfig, OverrideMux
-from ratatouille.state_assembly import StateAssembler
+from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
+from ratatouille.core.state_assembly import StateAssembler
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA_BAG = ROOT / "test" / "data" / "collect_session"
@@ -92,7 +93,7 @@ def test_split_by_duration_and_size(tmp_path):
     assert [m.data for _, _, m in msgs] == [bool(i % 2) for i in range(50)]
 
     big = ser(T("std_msgs/msg/String")(data="x" * 20_000), "std_msgs/msg/String")
-    from ratatouille.bags.topics import topic_spec
+    from ratatouille.core.topics import topic_spec
     with BagWriter(tmp_path / "s", [topic_spec("/text", "std_msgs/msg/String")], split_size=100_000,
                    flush_period=1e9) as w:
         for i in range(20):
@@ -106,7 +107,7 @@ def test_split_by_duration_and_size(tmp_path):
 WRITER_SCRIPT = textwrap.dedent("""
     import sys, time, resource, signal
     from ratatouille.bags.writer import BagWriter, BagWriteError
-    from ratatouille.bags.topics import topic_spec
+    from ratatouille.core.topics import topic_spec
     from ratatouille.bags.types import typestore
     store = typestore()
     limit = int(sys.argv[2])
@@ -224,7 +225,7 @@ def test_record_extract_round_trip(tmp_path):
     assert not res.error and res.recorded_states == 0
     (ep,) = res.episodes
     # Reference: the assembler fed the same inputs, ticking every 0.25 s from the first pose.
-    from ratatouille.paths import PathPolyline
+    from ratatouille.core.paths import PathPolyline
     asm = StateAssembler(ExtractConfig().assembler)
     asm.set_path(PathPolyline(np.array([[p.pose.position.x, p.pose.position.y] for p in pts])))
     # In receipt order; poses and tracks timed by their stamps, commands by receipt.

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ratatouille.chunk_execution import ChunkExecutionConfig, ChunkExecutor
+from ratatouille.core.chunk_execution import ChunkExecutionConfig, ChunkExecutor
 
 
 def _chunks(seed, n=8, h=3):

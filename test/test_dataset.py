@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import torch
 
-from ratatouille.dataset import DatasetWriter, DemoDataset
-from ratatouille.state import collate_states
+from ratatouille.learn.dataset import DatasetWriter, DemoDataset
+from ratatouille.core.state import collate_states
 from synthetic import random_state
 
 

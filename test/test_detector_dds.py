@@ -153,7 +153,7 @@ def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
 
     With Fast DDS's default 512 KiB shared-memory segment the second image overwrote the first
     before the detector took it, and nearly every scan went unpaired; ``params/fastdds.xml``
-    (set by ``ratatouille.middleware``) sizes the segment for several scans.
+    (set by ``ratatouille.runtime.middleware``) sizes the segment for several scans.
     """
     meta, f = frame
     with detector_io(tmp_path) as (proc, probe, out, meta_pub, refl_pub, rng_pub):

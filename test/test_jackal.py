@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ratatouille.jackal import JackalConfig, JackalModel
+from ratatouille.runtime.jackal import JackalConfig, JackalModel
 
 
 def run(model, v, w, t0, t1, cmd=True):

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from ratatouille.launch import Launcher, load_stack, parse_overrides, stack_env
+from ratatouille.stack.launch import Launcher, load_stack, parse_overrides, stack_env
 from ros_harness import ROOT, unique_domain
 
 STACK = """

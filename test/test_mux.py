@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ratatouille.mux import JoyMapping, MuxConfig, OverrideMux
+from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
 
 DEADMAN, TURBO = 4, 5
 

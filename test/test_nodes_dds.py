@@ -26,12 +26,14 @@ from geometry_msgs.msg import PoseStamped, TwistStamped  # noqa: E402
 from nav_msgs.msg import Odometry, Path as PathMsg  # noqa: E402
 
 from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, TrackedHuman, TrackedHumanArray  # noqa: E402
-from ratatouille.paths import straight_path  # noqa: E402
+from ratatouille.core.paths import straight_path  # noqa: E402
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy, save_policy  # noqa: E402
 from ratatouille.policy.checkpoint import policy_payload  # noqa: E402
-from ratatouille.state import StateConfig, build_state  # noqa: E402
-from ratatouille_nodes.common import (LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, policy_state_from_msg,  # noqa: E402
-                                      policy_state_to_msg, polyline_of_path, pose_of_odometry, set_yaw)
+from ratatouille.core.state import StateConfig, build_state  # noqa: E402
+from ratatouille.core.geometry import set_yaw  # noqa: E402
+from ratatouille.core.messages import (policy_state_from_msg, policy_state_to_msg, polyline_of_path,  # noqa: E402
+                                       pose_of_odometry)
+from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS  # noqa: E402
 
 START_TIMEOUT = 40.0   # three processes start together on a busy 2-core machine
 

@@ -13,7 +13,7 @@ from ratatouille.perception.render import world_scene_for
 from ratatouille.perception.synth_data import make_frames, make_renderer
 from ratatouille.sim.scenarios import load_scenarios
 from ratatouille.sim.world import World
-from ratatouille.tracking import HumanTracker, TrackerConfig
+from ratatouille.runtime.tracking import HumanTracker, TrackerConfig
 
 from ros_harness import ROOT
 

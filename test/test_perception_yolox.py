@@ -9,7 +9,7 @@ import torch
 from ratatouille.perception.yolox import (YOLOX, StateDictMismatch, load_checkpoint, load_yolox_state_dict,
                                           postprocess, save_checkpoint, yolox_config)
 
-REF = Path(__file__).parent / "data" / "yolox"   # copied from shared/reference/yolox (see its README)
+REF = Path(__file__).parent / "data" / "yolox"   # the official state-dict listings (see its README)
 
 
 def _reference_entries(name):

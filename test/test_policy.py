@@ -6,7 +6,7 @@ import torch
 
 from ratatouille.policy import CheckpointError, PolicyConfig, RatatouillePolicy, load_policy, save_policy
 from ratatouille.policy.checkpoint import policy_payload
-from ratatouille.state import collate_states
+from ratatouille.core.state import collate_states
 from synthetic import random_state
 
 HEADS = [("hybrid", 3), ("continuous", 3), ("discrete", 1)]

@@ -16,9 +16,9 @@ from ratatouille.bags.extract import BagError
 from ratatouille.bags.replay import (COMMAND_TOPIC, MUX_INPUTS, BagMessage, autonomous_source, bag_topics,
                                      commands_of, compare_commands, compare_odometry, comparison_start,
                                      play_schedule, play_time, poses_of, read_messages)
-from ratatouille.bags.replay_run import default_window
+from ratatouille.stack.replay_run import default_window
 from ratatouille.bags.types import typestore
-from ratatouille.mux import JoyMapping, MuxConfig, OverrideMux
+from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA_BAG = ROOT / "test" / "data" / "collect_session"
@@ -215,7 +215,7 @@ def test_replay_command_reports_bad_bags_without_a_traceback(tmp_path):
     assert r.returncode == 1 and r.stderr.startswith(f"ERROR {tmp_path / 'nope'}: cannot read the bag")
     assert "Traceback" not in r.stderr
     # A bag with no autonomous source to play (a state-node-only recording).
-    from ratatouille.bags.topics import topic_spec
+    from ratatouille.core.topics import topic_spec
     from ratatouille.bags.writer import BagWriter
     with BagWriter(tmp_path / "states_only", [topic_spec("/ratatouille/estop")], flush_period=1e9) as w:
         w.write("/ratatouille/estop", 1_000_000_000,
@@ -230,7 +230,7 @@ def _replay(tmp_path, **kw):
     pytest.importorskip("rclpy")
     from ros_harness import unique_domain
 
-    from ratatouille.bags.replay_run import replay_bag
+    from ratatouille.stack.replay_run import replay_bag
     return replay_bag(DATA_BAG, tmp_path / "replay", domain=unique_domain(), **kw)
 
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from ratatouille.dataset import DemoDataset
+from ratatouille.learn.dataset import DemoDataset
 from ratatouille.sim.cli import main
 from ratatouille.sim.evaluate import closed_loop_score, run_episodes, run_parallel
 from ratatouille.sim.scenarios import Scenario, load_scenarios

@@ -5,7 +5,8 @@ import pytest
 
 from ratatouille.sim.mpc import PathTrackingMPC
 from ratatouille.sim.scenarios import Scenario
-from ratatouille.sim.world import World, unicycle_step
+from ratatouille.core.geometry import unicycle_step
+from ratatouille.sim.world import World
 
 STRAIGHT = {"type": "straight", "length": 8.0}
 

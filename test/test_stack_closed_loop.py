@@ -22,7 +22,7 @@ SCENARIOS = ("straight_s1_d0", "circle_ccw_s1_d3", "circle_cw_s2_d3")
 def test_stack_agrees_with_eval_on_three_scenarios(tmp_path):
     from ratatouille.sim.evaluate import evaluate
     from ratatouille.sim.scenarios import episodes, load_scenarios
-    from ratatouille.stack_eval import run_stack_episodes
+    from ratatouille.stack.stack_eval import run_stack_episodes
 
     suite = {sc.name: sc for sc in load_scenarios("suite27")}
     chosen = [suite[n].with_seeds(suite[n].seeds[:1]) for n in SCENARIOS]

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import torch
 
-from ratatouille.paths import PathPolyline, circle_path, straight_path
-from ratatouille.state import StateConfig, build_state, collate_states, flip_action, flip_state
+from ratatouille.core.paths import PathPolyline, circle_path, straight_path
+from ratatouille.core.state import StateConfig, build_state, collate_states, flip_action, flip_state
 from synthetic import random_state
 
 

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from ratatouille.paths import circle_path, straight_path
-from ratatouille.state import build_state
-from ratatouille.state_assembly import AssemblerConfig, StateAssembler
+from ratatouille.core.paths import circle_path, straight_path
+from ratatouille.core.state import build_state
+from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 
 DT = 0.25
 

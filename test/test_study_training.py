@@ -22,10 +22,10 @@ EVAL = ("straight_s1_d0", "straight_s1_d3", "straight_s2_d0", "circle_cw_s1_d0",
 def test_brief_ratatouille_training_beats_an_untrained_network(tmp_path):
     from ratatouille.policy import RatatouillePolicy
     from ratatouille.policy.checkpoint import save_policy
-    from ratatouille.presets import make_config
+    from ratatouille.learn.presets import make_config
     from ratatouille.sim.evaluate import evaluate
     from ratatouille.sim.scenarios import load_scenarios
-    from ratatouille.train import train
+    from ratatouille.learn.train import train
 
     torch.manual_seed(0)
     # The study's schedule cut to one perturbation period; "best" by validation loss keeps the

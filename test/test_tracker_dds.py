@@ -17,7 +17,8 @@ from ros_harness import NodeProcess, Probe, ROOT, unique_domain
 
 from nav_msgs.msg import Odometry  # noqa: E402
 from ratatouille_msgs.msg import PersonDetection, PersonDetectionArray, TrackedHumanArray  # noqa: E402
-from ratatouille_nodes.common import RELIABLE_QOS, SENSOR_QOS, set_yaw  # noqa: E402
+from ratatouille.core.geometry import set_yaw  # noqa: E402
+from ratatouille_nodes.common import RELIABLE_QOS, SENSOR_QOS  # noqa: E402
 
 ROBOT = np.array([2.0, 1.0, math.pi / 2])   # world pose of base_link (sensor at identity)
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from ratatouille.tracking import HumanTracker, TrackerConfig, sensor_to_world
+from ratatouille.runtime.tracking import HumanTracker, TrackerConfig, sensor_to_world
 
 
 def _walkers(t):

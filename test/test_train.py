@@ -9,11 +9,11 @@ import sys
 import pytest
 import torch
 
-from ratatouille.perturbation import periodic_perturbation, perturbation_alpha, fresh_network
+from ratatouille.learn.perturbation import periodic_perturbation, perturbation_alpha, fresh_network
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
 from ratatouille.policy.checkpoint import read_checkpoint
-from ratatouille.presets import make_config, preset_names
-from ratatouille.train import GlobalBatchSampler, train
+from ratatouille.learn.presets import make_config, preset_names
+from ratatouille.learn.train import GlobalBatchSampler, train
 from synthetic import write_random_dataset
 
 

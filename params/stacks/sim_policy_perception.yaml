@@ -26,6 +26,8 @@ nodes:
   state:
     module: ratatouille_nodes.state
     params: params/state.yaml
+    set: {checkpoint: models/ratatouille_cpu.pt}   # build states to this policy's contract (same file as policy's)
   policy:
     module: ratatouille_nodes.policy
     params: params/policy.yaml
+    set: {checkpoint: models/ratatouille_cpu.pt}

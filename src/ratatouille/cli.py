@@ -5,10 +5,15 @@
 ``ratatouille info``     print a checkpoint's config and provenance
 ``ratatouille launch``   start a stack of ROS nodes as separate processes
 ``ratatouille extract`` / ``collect-bags`` / ``replay``   bags (docs/bags.md)
+``ratatouille contract`` write the state contract beside a policy checkpoint
 ``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
 ``ratatouille collect``  simulated demonstrations into a dataset
-``ratatouille demo``     collect -> train -> evaluate (the README's main job)
+``ratatouille demo``     collect -> train -> evaluate, offline, no ROS
+``ratatouille train-detector``  the YOLOX person detector on synthetic Ouster frames
+
+Each subcommand lives with its room (``sim/cli.py``, ``bags/cli.py``, ``stack/*.py``,
+``perception/cli.py``); this module only assembles them.
 """
 
 from __future__ import annotations
@@ -20,13 +25,10 @@ import sys
 
 log = logging.getLogger("ratatouille")
 
-#: The shipped policy the main job runs (see models/ for its card).
-SHIPPED_MODEL = "models/ratatouille_cpu.pt"
-
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from .presets import make_config
-    from .train import train
+    from ratatouille.learn.presets import make_config
+    from ratatouille.learn.train import train
 
     overrides = {}
     for name in ("steps", "batch_size", "seed", "lr", "best_metric", "val_scenarios", "val_episodes"):
@@ -52,7 +54,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
 
 def _cmd_presets(args: argparse.Namespace) -> int:
-    from .presets import make_config, preset_names, schedule_names
+    from ratatouille.learn.presets import make_config, preset_names, schedule_names
 
     for schedule in schedule_names():
         cfg = make_config("ratatouille", schedule)
@@ -63,6 +65,16 @@ def _cmd_presets(args: argparse.Namespace) -> int:
         print(f"{name:20s} head={c.policy.head:10s} H={c.policy.horizon} path={c.policy.path_embed_dim:3d} "
               f"flip={c.flip!s:5s} perturb={c.perturb!s:5s} reset={c.reset_to_best!s:5s} "
               f"opt={c.optimizer} wd={c.weight_decay:g}")
+    return 0
+
+
+def _cmd_contract(args: argparse.Namespace) -> int:
+    from ratatouille.core.contract import read_contract
+    from ratatouille.policy.checkpoint import build_from_payload, read_checkpoint, write_policy_contract
+
+    config = build_from_payload(read_checkpoint(args.checkpoint), args.checkpoint).config
+    path = write_policy_contract(args.checkpoint, config)
+    print(f"{path}: {read_contract(args.checkpoint).state}")
     return 0
 
 
@@ -82,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("train", help="behaviour cloning (DDP under torchrun)")
-    p.add_argument("--data", required=True, help="dataset .npz (see ratatouille.dataset)")
+    p.add_argument("--data", required=True, help="dataset .npz (see ratatouille.learn.dataset)")
     p.add_argument("--out", required=True, help="run directory")
     p.add_argument("--preset", default="ratatouille", help="model preset (ratatouille presets)")
     p.add_argument("--schedule", default="cpu", help="a schedule of presets.yaml (`ratatouille presets` lists them)")
@@ -107,27 +119,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("checkpoint")
     p.set_defaults(func=_cmd_info)
 
-    from .launch import add_subcommand as add_launch
-    from .stack_eval import add_subcommand as add_stack_eval
-    from .perception.cli import add_subcommand as add_train_detector
+    p = sub.add_parser("contract", help="write the state contract (NAME.state.json) beside a policy checkpoint")
+    p.add_argument("checkpoint")
+    p.set_defaults(func=_cmd_contract)
+
+    from ratatouille.bags.cli import add_subcommand as add_extract
+    from ratatouille.core.contract import SHIPPED_POLICY
+    from ratatouille.perception.cli import add_subcommand as add_train_detector
+    from ratatouille.sim.cli import add_subcommands as add_sim_commands
+    from ratatouille.stack.collect_bags import add_subcommand as add_collect_bags
+    from ratatouille.stack.demo import add_subcommand as add_demo
+    from ratatouille.stack.launch import add_subcommand as add_launch
+    from ratatouille.stack.replay_run import add_subcommand as add_replay
+    from ratatouille.stack.stack_eval import add_subcommand as add_stack_eval
     add_launch(sub)
-    add_stack_eval(sub, SHIPPED_MODEL)
+    add_stack_eval(sub, SHIPPED_POLICY)
     add_train_detector(sub)
-    from .bags.cli import add_subcommands as add_bag_commands
-    add_bag_commands(sub)
-    _register_optional(sub)
+    add_extract(sub)
+    add_collect_bags(sub)
+    add_replay(sub)
+    add_sim_commands(sub)
+    add_demo(sub)
     return parser
-
-
-def _register_optional(sub) -> None:
-    """Subcommands from parts of the product that may not be installed or written yet."""
-    import importlib.util
-
-    if importlib.util.find_spec("ratatouille.sim.cli") is not None:
-        from .demo import add_subcommand as add_demo
-        from .sim.cli import add_subcommands
-        add_subcommands(sub)
-        add_demo(sub)
 
 
 def main(argv: list[str] | None = None) -> int:

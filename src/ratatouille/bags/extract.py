@@ -1,8 +1,8 @@
 """Bags -> the demonstration dataset: the policy state rebuilt every 0.25 s, the executed chunk.
 
-:func:`extract_bag` replays a bag's inputs through :class:`ratatouille.state_assembly.StateAssembler`
+:func:`extract_bag` replays a bag's inputs through :class:`ratatouille.core.state_assembly.StateAssembler`
 -- exactly what the state node runs, so the states come from the one builder,
-:func:`ratatouille.state.build_state` -- and pairs each state with the executed command.
+:func:`ratatouille.core.state.build_state` -- and pairs each state with the executed command.
 
 Rules (docs/bags.md):
 
@@ -39,12 +39,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..paths import PathPolyline
-from ..state import PolicyState
-from ..state_assembly import AssemblerConfig, StateAssembler
+from ratatouille.core.messages import (header_seconds, policy_state_from_msg, pose_of_odometry, stamp_seconds,
+                                       twist_values)
+from ratatouille.core import topics
+from ratatouille.core.paths import PathPolyline
+from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
+from ratatouille.core.state import PolicyState
+from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 from .types import typestore
 
-SOURCE_MPC, SOURCE_EXPERT = 0, 1        # as ratatouille.dataset (not imported: no torch in workers)
 
 
 class BagError(Exception):
@@ -54,12 +57,12 @@ class BagError(Exception):
 @dataclass(frozen=True)
 class ExtractConfig:
     assembler: AssemblerConfig = AssemblerConfig()
-    pose_topic: str = "/vtr/odometry"
-    tracks_topic: str = "/ratatouille/tracks"
-    path_topic: str = "/vtr/loc_path"
-    command_topic: str = "platform/cmd_vel"
-    status_topic: str = "/ratatouille/mux/status"
-    state_topic: str = "/ratatouille/state"
+    pose_topic: str = topics.LOCALISED_POSE
+    tracks_topic: str = topics.TRACKS
+    path_topic: str = topics.TAUGHT_PATH
+    command_topic: str = topics.PLATFORM_COMMAND
+    status_topic: str = topics.MUX_STATUS
+    state_topic: str = topics.STATE
     world_frame: str = "world"
     tie_window: float = 0.02
     min_episode_samples: int = 4
@@ -99,26 +102,6 @@ class BagExtraction:
 
 
 # ---------------------------------------------------------------- reading
-def _stamp(h) -> float:
-    return h.stamp.sec + 1e-9 * h.stamp.nanosec
-
-
-def _yaw(q) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def state_of_msg(m) -> PolicyState:
-    """A ratatouille_msgs/PolicyState (rosbags object) as a :class:`PolicyState`."""
-    t, p, n = int(m.history_steps), int(m.path_nodes), len(m.human_len)
-    return PolicyState(path=np.asarray(m.path, np.float32).reshape(p, 4),
-                       robot_history=np.asarray(m.robot_history, np.float32).reshape(t, 2),
-                       robot_len=int(m.robot_len),
-                       command_history=np.asarray(m.command_history, np.float32).reshape(t, 2),
-                       command_len=int(m.command_len),
-                       humans=np.asarray(m.humans, np.float32).reshape(n, t, 2),
-                       human_len=np.asarray(m.human_len, np.int64))
-
-
 def _same(x, y) -> bool:
     x, y = np.asarray(x, np.float32), np.asarray(y, np.float32)
     return x.shape == y.shape and np.array_equal(x, y)
@@ -192,20 +175,18 @@ def _events(data: dict, cfg: ExtractConfig, result: BagExtraction) -> list:
             if m.header.frame_id and m.header.frame_id != cfg.world_frame:
                 result.skipped[f"{kind}_frame"] = result.skipped.get(f"{kind}_frame", 0) + 1
                 continue
-            s = _stamp(m.header) or t
+            s = stamp_seconds(m.header.stamp) or t
             if s < last:
                 result.out_of_order += 1
                 continue
             last = s
             if kind == "pose":
-                p = m.pose.pose
-                ev.append((t, 1, kind, (s, (p.position.x, p.position.y, _yaw(p.orientation)))))
+                ev.append((t, 1, kind, (s, tuple(pose_of_odometry(m)))))
             else:
                 ev.append((t, 1, kind, (s, {h.id: (h.position.x, h.position.y) for h in m.humans})))
     for i, (t, m) in enumerate(data[cfg.command_topic]):
-        tw = m.twist if hasattr(m, "twist") else m
-        stamp = _stamp(m.header) if hasattr(m, "header") else t
-        ev.append((t, 1, "command", (t, float(tw.linear.x), float(tw.angular.z), stamp)))
+        stamp = header_seconds(m)
+        ev.append((t, 1, "command", (t, *twist_values(m), t if stamp is None else stamp)))
     ev.sort(key=lambda e: (e[0], e[1]))
     return ev
 
@@ -250,7 +231,7 @@ def _ticks(data: dict, events: list, cfg: ExtractConfig) -> tuple[np.ndarray, di
     if first_t is None:
         return np.zeros(0), {}
     last_t = events[-1][0]
-    recorded = sorted((_stamp(m.header), m) for _, m in data[cfg.state_topic]) if cfg.use_recorded_ticks else []
+    recorded = sorted((stamp_seconds(m.header.stamp), m) for _, m in data[cfg.state_topic]) if cfg.use_recorded_ticks else []
     if not recorded:
         n = int(math.floor((last_t - first_t) / dt)) + 1
         return first_t + dt * np.arange(n), {}
@@ -291,7 +272,7 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
     ticks, recorded = _ticks(data, events, cfg)
     status = {}
     for _, m in data[cfg.status_topic]:
-        status[round(_stamp(m.header), 6)] = m
+        status[round(stamp_seconds(m.header.stamp), 6)] = m
     node = _Replay(cfg.assembler)
     verifiable_from = _verifiable_from(data, cfg)
     w = cfg.tie_window
@@ -311,7 +292,7 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
             result.unverifiable_states += 1
         elif rec is not None:
             result.recorded_states += 1
-            if state is not None and states_equal(state, state_of_msg(rec)):
+            if state is not None and states_equal(state, policy_state_from_msg(rec)):
                 result.matched_states += 1
                 result.disambiguated += before != [e for e in amb if e[0] < t - 1e-6]
         cmd = node.cmd
@@ -354,7 +335,7 @@ def _tick(node: _Replay, amb: list, t: float, rec) -> tuple[_Replay, PolicyState
         for e in default:
             node.apply(e[2], e[3])
         return node, node.asm.assemble(t).state, default
-    target = state_of_msg(rec)
+    target = policy_state_from_msg(rec)
     kinds = sorted({e[2] for e in amb})
     per = {kd: [e for e in amb if e[2] == kd] for kd in kinds}
     base = [sum(1 for e in default if e[2] == kd) for kd in kinds]

@@ -1,7 +1,7 @@
 """Bag replay without ROS: which messages to play and when, and how the replay compares.
 
 The ``bag_player`` node (``ratatouille_nodes/bag_player.py``) plays what :func:`play_schedule`
-returns; ``ratatouille replay`` (:mod:`ratatouille.bags.replay_run`) launches it with the stack
+returns; ``ratatouille replay`` (:mod:`ratatouille.stack.replay_run`) launches it with the stack
 and compares the stack's outputs with the recorded ones using :func:`compare_commands` and
 :func:`compare_odometry`. See docs/bags.md.
 
@@ -30,17 +30,21 @@ from pathlib import Path
 
 import numpy as np
 
+from ratatouille.core import topics
+from ratatouille.core.geometry import relative_poses
+from ratatouille.core.messages import header_seconds, pose_of_odometry
+
 from .extract import BagError, decoded_messages
 
 #: Inputs of an override_mux + fake_jackal replay; the autonomous source is whichever of the
 #: two command topics the bag holds (VT&R3's MPC while collecting, the policy when deployed).
-MUX_INPUTS = ("joy", "/vtr/command", "/ratatouille/policy/cmd_vel", "/ratatouille/estop")
+MUX_INPUTS = topics.MUX_INPUTS
 #: Inputs of a tracker + state replay (outputs: tracks, states).
-STATE_INPUTS = ("/ratatouille/detections", "/vtr/odometry", "/vtr/loc_path", "platform/cmd_vel")
+STATE_INPUTS = (topics.DETECTIONS, topics.LOCALISED_POSE, topics.TAUGHT_PATH, topics.PLATFORM_COMMAND)
 #: Mux outputs and platform odometry: what a mux replay compares.
-COMMAND_TOPIC, STATUS_TOPIC, ODOM_TOPIC = "platform/cmd_vel", "/ratatouille/mux/status", "platform/odom"
+COMMAND_TOPIC, STATUS_TOPIC, ODOM_TOPIC = topics.PLATFORM_COMMAND, topics.MUX_STATUS, topics.WHEEL_ODOMETRY
 #: Autonomous-source topic -> whether it is stamped (the mux's ``autonomous_stamped``).
-AUTONOMOUS_TOPICS = {"/vtr/command": False, "/ratatouille/policy/cmd_vel": True}
+AUTONOMOUS_TOPICS = {topics.MPC_COMMAND: False, topics.POLICY_COMMAND: True}
 
 
 @dataclass(frozen=True)
@@ -56,11 +60,8 @@ class BagMessage:
 
 def stamp_of(msg) -> float | None:
     """Header stamp in seconds, or None for an unstamped message (or a zero stamp)."""
-    header = getattr(msg, "header", None)
-    if header is None:
-        return None
-    s = header.stamp.sec + 1e-9 * header.stamp.nanosec
-    return s if s > 0 else None
+    s = header_seconds(msg)
+    return s if s is not None and s > 0 else None
 
 
 def bag_topics(bag) -> dict[str, tuple[str, int]]:
@@ -308,18 +309,13 @@ def compare_commands(recorded: np.ndarray, replayed: np.ndarray, t_from: float, 
 
 
 # ---------------------------------------------------------------- odometry
-def _yaw(q) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
 def poses_of(messages, topic: str = ODOM_TOPIC) -> np.ndarray:
     """``(stamp, x, y, yaw)`` rows of an odometry topic, sorted by stamp."""
     rows = []
     for m in messages:
         if m.topic == topic:
-            p = m.msg.pose.pose
             s = stamp_of(m.msg)
-            rows.append((m.time if s is None else s, p.position.x, p.position.y, _yaw(p.orientation)))
+            rows.append((m.time if s is None else s, *pose_of_odometry(m.msg)))
     rows = np.asarray(rows, dtype=np.float64).reshape(-1, 4)
     return rows[np.argsort(rows[:, 0], kind="stable")]
 
@@ -328,13 +324,6 @@ def _interp_pose(rows: np.ndarray, t: np.ndarray) -> np.ndarray:
     yaw = np.unwrap(rows[:, 3])
     return np.stack([np.interp(t, rows[:, 0], rows[:, 1]), np.interp(t, rows[:, 0], rows[:, 2]),
                      np.interp(t, rows[:, 0], yaw)], axis=1)
-
-
-def _relative(poses: np.ndarray, origin: np.ndarray) -> np.ndarray:
-    """Poses in the frame of ``origin`` (x, y, yaw): the motion since the origin."""
-    c, s = math.cos(origin[2]), math.sin(origin[2])
-    dx, dy = poses[:, 0] - origin[0], poses[:, 1] - origin[1]
-    return np.stack([c * dx + s * dy, -s * dx + c * dy, poses[:, 2] - origin[2]], axis=1)
 
 
 @dataclass
@@ -371,8 +360,8 @@ def compare_odometry(recorded: np.ndarray, replayed: np.ndarray, t_from: float,
     sel = recorded[(recorded[:, 0] >= t_from) & (recorded[:, 0] <= t_to)]
     if len(sel) < 2:
         raise ValueError(f"fewer than two recorded odometry messages in [{t_from:.2f}, {t_to:.2f}] s")
-    a = _relative(_interp_pose(recorded, sel[:, 0]), _interp_pose(recorded, np.array([t_from]))[0])
-    b = _relative(_interp_pose(replayed, sel[:, 0]), _interp_pose(replayed, np.array([t_from]))[0])
+    a = relative_poses(_interp_pose(recorded, sel[:, 0]), _interp_pose(recorded, np.array([t_from]))[0])
+    b = relative_poses(_interp_pose(replayed, sel[:, 0]), _interp_pose(replayed, np.array([t_from]))[0])
     err = np.hypot(a[:, 0] - b[:, 0], a[:, 1] - b[:, 1])
     dyaw = np.abs((a[:, 2] - b[:, 2] + math.pi) % (2 * math.pi) - math.pi)
     seg = 0.0
@@ -380,8 +369,8 @@ def compare_odometry(recorded: np.ndarray, replayed: np.ndarray, t_from: float,
     if len(later):
         ra, rb = _interp_pose(recorded, later), _interp_pose(replayed, later)
         oa, ob = _interp_pose(recorded, later - segment), _interp_pose(replayed, later - segment)
-        da = np.stack([_relative(ra[i:i + 1], oa[i])[0] for i in range(len(later))])
-        db = np.stack([_relative(rb[i:i + 1], ob[i])[0] for i in range(len(later))])
+        da = np.stack([relative_poses(ra[i:i + 1], oa[i])[0] for i in range(len(later))])
+        db = np.stack([relative_poses(rb[i:i + 1], ob[i])[0] for i in range(len(later))])
         seg = float(np.hypot(da[:, 0] - db[:, 0], da[:, 1] - db[:, 1]).max())
     return OdometryComparison(count=len(sel), distance=float(np.hypot(*np.diff(sel[:, 1:3], axis=0).T).sum()),
                               max_position_error=float(err.max()), final_position_error=float(err[-1]),

@@ -8,11 +8,12 @@ rosbags serialises and embeds message definitions from a typestore; the custom
 from __future__ import annotations
 
 from functools import lru_cache
-from pathlib import Path
 
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-MSG_DIR = Path(__file__).resolve().parents[3] / "msg_defs" / "ratatouille_msgs" / "msg"
+from ratatouille import REPO_ROOT
+
+MSG_DIR = REPO_ROOT / "msg_defs" / "ratatouille_msgs" / "msg"
 PACKAGE = "ratatouille_msgs"
 
 

@@ -31,7 +31,7 @@ from rosbags.interfaces import Connection, ConnectionExtRosbag2, MessageDefiniti
 from rosbags.rosbag2.enums import CompressionMode
 from rosbags.rosbag2.storage_mcap import McapWriter
 
-from .topics import TopicSpec
+from ratatouille.core.topics import TopicSpec
 from .types import msgdef_and_hash
 
 ROS_DISTRO = "jazzy"

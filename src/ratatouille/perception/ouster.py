@@ -29,7 +29,7 @@ import numpy as np
 RANGE_UNIT_M = 0.004
 #: Ouster's standard lidar -> sensor mount (rotation pi about z, lidar origin 36.18 mm above).
 DEFAULT_LIDAR_TO_SENSOR = np.array([[-1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 36.18], [0, 0, 0, 1]], dtype=np.float64)
-#: Required metadata fields (the issue / FACTS.md section 3); each is checked by name.
+#: Required metadata fields (docs/background.md, section 7); each is checked by name.
 REQUIRED_FIELDS = ("beam_altitude_angles", "beam_azimuth_angles", "pixel_shift_by_row",
                    "beam_to_lidar_transform", "lidar_mode")
 

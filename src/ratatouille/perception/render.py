@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ratatouille.core.geometry import world_to_robot
+
 from .ouster import RANGE_UNIT_M, OusterMetadata, Projection
 
 #: Cylinder columns: x, y, radius, z0, z1, albedo, owner (person index, or -1 for clutter).
@@ -420,12 +422,11 @@ class WorldScene:
 
     def scene(self, sensor_pose, human_pos, human_vel, t: float) -> Scene:
         """The scene in the frame of a sensor at world pose ``sensor_pose`` (x, y, yaw)."""
-        x, y, yaw = (float(v) for v in sensor_pose)
-        c, s = math.cos(yaw), math.sin(yaw)
+        sensor_pose = np.asarray([float(v) for v in sensor_pose])
+        yaw = sensor_pose[2]
 
         def to_sensor(p):
-            p = np.asarray(p, dtype=np.float64).reshape(-1, 2) - [x, y]
-            return np.stack([c * p[:, 0] + s * p[:, 1], -s * p[:, 0] + c * p[:, 1]], axis=1)
+            return world_to_robot(np.asarray(p, dtype=np.float64).reshape(-1, 2), sensor_pose)
 
         people = to_sensor(human_pos)
         cyl = []

@@ -7,7 +7,7 @@ A policy file is a ``torch.save`` of a plain dict (tensors, strings, numbers):
 * ``state_dict``: the network's weights
 * ``meta``: JSON with free-form provenance (preset, step, scores, ...)
 
-Training checkpoints (see :mod:`ratatouille.train`) add optimiser and RNG state
+Training checkpoints (see :mod:`ratatouille.learn.train`) add optimiser and RNG state
 but load through the same :func:`load_policy`.
 """
 
@@ -17,6 +17,8 @@ import json
 from pathlib import Path
 
 import torch
+
+from ratatouille.core.contract import write_contract
 
 from .config import PolicyConfig
 from .model import RatatouillePolicy
@@ -37,13 +39,23 @@ def policy_payload(policy: RatatouillePolicy, meta: dict | None = None) -> dict:
 
 
 def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None = None) -> Path:
-    """Write a policy file atomically; returns its path."""
+    """Write a policy file atomically, and its state contract beside it; returns its path.
+
+    The contract (:mod:`ratatouille.core.contract`) lets the torch-free state node build states
+    to this checkpoint's period and shape, or refuse to start when its parameters disagree.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     torch.save(policy_payload(policy, meta), tmp)
     tmp.replace(path)
+    write_policy_contract(path, policy.config)
     return path
+
+
+def write_policy_contract(path: str | Path, config: PolicyConfig) -> Path:
+    """The state contract of the policy file at ``path`` (``ratatouille contract`` for older files)."""
+    return write_contract(path, config.state, config.v_max, config.omega_max)
 
 
 def read_checkpoint(path: str | Path) -> dict:

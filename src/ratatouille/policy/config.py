@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, fields
 
-from ..state import StateConfig
+from ratatouille.core.state import StateConfig
 
 HEADS = ("hybrid", "continuous", "discrete")
 

@@ -1,6 +1,6 @@
-"""The DR-MPC-derived state encoder (FACTS.md section 2, Ratatouille's sizes).
+"""The DR-MPC-derived state encoder (docs/background.md, section 2, Ratatouille's sizes).
 
-Pipeline, for a :class:`~ratatouille.state.StateBatch`:
+Pipeline, for a :class:`~ratatouille.core.state.StateBatch`:
 
 1. A GRU (input 2, hidden 64) reads each human's history in time order; its
    output at the last valid step is the human's embedding. A second GRU reads
@@ -26,7 +26,7 @@ import math
 import torch
 from torch import nn
 
-from ..state import StateBatch
+from ratatouille.core.state import StateBatch
 from .config import PolicyConfig
 
 

@@ -6,7 +6,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from ..state import PolicyState, StateBatch, collate_states
+from ratatouille.core.state import PolicyState, StateBatch, collate_states
 from .config import PolicyConfig
 from .encoder import StateEncoder, init_weights
 from .heads import HEAD_CLASSES, HeadOutput

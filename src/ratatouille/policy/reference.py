@@ -16,7 +16,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from ..state import PolicyState
+from ratatouille.core.state import PolicyState
 from .model import RatatouillePolicy
 
 

@@ -15,10 +15,10 @@ import math
 
 import numpy as np
 
-from ..state import world_to_robot
+from ratatouille.core.geometry import compose_pose, relative_poses, world_to_robot, wrap_angle
 from .metrics import EpisodeResult, result_from_world
 from .scenarios import Scenario
-from .world import StepResult, World, wrap_angle
+from .world import StepResult, World
 
 
 def arc_from_motion(pose0: np.ndarray, pose1: np.ndarray, dt: float) -> tuple[float, float]:
@@ -27,9 +27,8 @@ def arc_from_motion(pose0: np.ndarray, pose1: np.ndarray, dt: float) -> tuple[fl
     Exact for arcs; for other motions it matches the heading change and the chord.
     Backward motion gives a negative v.
     """
-    c, s = math.cos(pose0[2]), math.sin(pose0[2])
     dx, dy = pose1[0] - pose0[0], pose1[1] - pose0[1]
-    fx = c * dx + s * dy                      # forward displacement in the start frame
+    fx = float(world_to_robot(np.asarray(pose1[:2], dtype=np.float64), np.asarray(pose0, dtype=np.float64))[0])
     dth = float(wrap_angle(pose1[2] - pose0[2]))
     chord = math.hypot(dx, dy)
     if abs(dth) < 1e-6:
@@ -77,11 +76,10 @@ class BridgeEpisode:
         base = self.world.pose
         if odom_pose is None or self._odom_at_step is None:
             return base.copy()
-        rel = world_to_robot(np.asarray(odom_pose[:2])[None], self._odom_at_step)[0]
-        c, s = math.cos(base[2]), math.sin(base[2])
-        dth = float(wrap_angle(odom_pose[2] - self._odom_at_step[2]))
-        return np.array([base[0] + c * rel[0] - s * rel[1], base[1] + s * rel[0] + c * rel[1],
-                         float(wrap_angle(base[2] + dth))])
+        rel = relative_poses(odom_pose, self._odom_at_step)[0]
+        pose = compose_pose(base, rel)
+        pose[2] = float(wrap_angle(pose[2]))
+        return pose
 
     def humans(self) -> tuple[np.ndarray, np.ndarray]:
         """World positions (N, 2) and velocities (N, 2) of every human."""
@@ -90,10 +88,7 @@ class BridgeEpisode:
     def detections(self, pose: np.ndarray, sensor_offset: np.ndarray = np.zeros(3),
                    max_range: float = 30.0) -> np.ndarray:
         """Ground-truth person positions (M, 2) in the sensor frame, within ``max_range``."""
-        sensor = np.array(pose, dtype=np.float64)
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        sensor[:2] += [c * sensor_offset[0] - s * sensor_offset[1], s * sensor_offset[0] + c * sensor_offset[1]]
-        sensor[2] += sensor_offset[2]
+        sensor = compose_pose(np.asarray(pose, dtype=np.float64), np.asarray(sensor_offset, dtype=np.float64))
         pts = world_to_robot(self.world.pos, sensor) if len(self.world.pos) else np.zeros((0, 2))
         return pts[np.linalg.norm(pts, axis=1) <= max_range]
 

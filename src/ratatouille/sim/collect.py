@@ -13,8 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..dataset import SOURCE_EXPERT, DatasetWriter
-from ..state import StateConfig
+from ratatouille.core.sources import SOURCE_EXPERT
+from ratatouille.learn.dataset import DatasetWriter
+from ratatouille.core.state import StateConfig
 from .evaluate import run_parallel
 from .scenarios import Scenario
 

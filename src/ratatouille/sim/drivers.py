@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..dataset import SOURCE_EXPERT, SOURCE_MPC
-from ..state import StateConfig, collate_states
+from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
+from ratatouille.core.state import StateConfig, collate_states
 from .expert import ExpertConfig, SamplingExpert
 from .mpc import PathTrackingMPC
 from .world import World

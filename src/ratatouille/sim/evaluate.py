@@ -36,7 +36,7 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
                  record_states=None) -> tuple[list[EpisodeResult], dict]:
     """Run ``items`` (scenario, seed) in lock-step in this process.
 
-    ``record_states`` (a :class:`~ratatouille.state.StateConfig`) keeps every
+    ``record_states`` (a :class:`~ratatouille.core.state.StateConfig`) keeps every
     step's policy state and action for every episode (for ``collect``); they
     come back in ``logs`` under ``"states"`` and ``"actions"``.
 
@@ -77,6 +77,7 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
     logs = {i: {"log": worlds[i].log, "path": worlds[i].path.points, "scenario": worlds[i].scenario.name,
                 "seed": worlds[i].seed, "outcome": worlds[i].outcome,
                 "robot_radius": worlds[i].cfg.robot_radius, "human_radius": worlds[i].cfg.human_radius,
+                "dt": worlds[i].cfg.dt,
                 "dynamic": worlds[i].dynamic, "aggressive": worlds[i].aggressive}
             for i in keep_logs if i < len(worlds)}
     if record_states is not None:

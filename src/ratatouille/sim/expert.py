@@ -27,7 +27,9 @@ import numpy as np
 
 from .mpc import PathTrackingMPC
 from .rollout import LocalPath, rollout
-from .world import World, wrap_angle
+from ratatouille.core.geometry import wrap_angle
+
+from .world import World
 
 
 @dataclass(frozen=True)

@@ -113,3 +113,26 @@ def summarize_by(results: list[EpisodeResult], attr: str, reference: dict | None
     for r in results:
         groups.setdefault(getattr(r, attr), []).append(r)
     return {k: summarize(v, reference) for k, v in groups.items()}
+
+
+# ---------------------------------------------------------------- tables
+_COLS = ("episodes", "success_rate", "collisions_per_meter", "navigation_time", "reward", "normalized_reward",
+         "mean_min_clearance", "mean_deviation")
+_HEAD = ("n", "SR", "CPM", "NT", "reward", "norm", "clear", "dev")
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, int):
+        return str(v)
+    return f"{v:.4f}" if abs(v) < 0.1 and v != 0 else f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
+
+
+def format_table(rows: dict, title: str) -> str:
+    """A fixed-width table of summaries (name -> summarize() dict)."""
+    width = max([len(title)] + [len(k) for k in rows]) + 2
+    lines = [title.ljust(width) + "".join(h.rjust(9) for h in _HEAD)]
+    for name, m in rows.items():
+        lines.append(name.ljust(width) + "".join(_fmt(m[c]).rjust(9) for c in _COLS))
+    return "\n".join(lines)

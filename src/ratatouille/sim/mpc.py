@@ -13,7 +13,10 @@ from __future__ import annotations
 import numpy as np
 
 from .rollout import rollout
-from .world import SimConfig, World, wrap_angle
+from ratatouille.core.geometry import wrap_angle
+
+from .config import SimConfig
+from .world import World
 
 
 class PathTrackingMPC:

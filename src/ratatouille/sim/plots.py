@@ -32,7 +32,7 @@ def success_bars(per_scenario: dict, out: str | Path, title: str = "") -> Path:
     return out
 
 
-def _chunk_xy(pose: np.ndarray, chunk: np.ndarray | None, dt: float = 0.25) -> np.ndarray | None:
+def _chunk_xy(pose: np.ndarray, chunk: np.ndarray | None, dt: float) -> np.ndarray | None:
     if chunk is None or not np.all(np.isfinite(chunk)):
         return None
     return np.vstack([pose[None, :2], rollout(pose, np.clip(chunk, [0, -1], [1, 1])[None], dt)[0, :, :2]])
@@ -65,9 +65,9 @@ def trajectory_png(ep: dict, out: str | Path) -> Path:
     ax.add_patch(plt.Circle(poses[-1, :2], ep["robot_radius"], color="tab:blue", alpha=0.5))
     labelled = False
     for k in range(0, len(lg.chunks), 8):
-        xy = _chunk_xy(poses[k], lg.chunks[k])
+        xy = _chunk_xy(poses[k], lg.chunks[k], ep["dt"])
         if xy is not None:
-            # Drawn over the driven path: markers at each predicted 0.25 s step keep it visible.
+            # Drawn over the driven path: markers at each predicted step keep it visible.
             ax.plot(xy[:, 0], xy[:, 1], color="tab:purple", lw=2.0, marker="o", ms=3,
                     label=None if labelled else "predicted chunk")
             labelled = True
@@ -105,9 +105,9 @@ def episode_gif(ep: dict, out: str | Path, fps: int = 8) -> Path:
         for i, h in enumerate(heads):
             h.center = tuple(humans[k, i])
         trail.set_data(poses[: k + 1, 0], poses[: k + 1, 1])
-        xy = _chunk_xy(poses[k], lg.chunks[k]) if k < len(lg.chunks) else None
+        xy = _chunk_xy(poses[k], lg.chunks[k], ep["dt"]) if k < len(lg.chunks) else None
         chunk_line.set_data(*(xy.T if xy is not None else ([], [])))
-        label.set_text(f"t = {0.25 * k:.2f} s")
+        label.set_text(f"t = {ep['dt'] * k:.2f} s")
         return [robot, trail, chunk_line, label, *heads]
 
     anim = FuncAnimation(fig, frame, frames=len(poses), blit=False)

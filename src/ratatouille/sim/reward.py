@@ -1,4 +1,4 @@
-"""The DR-MPC reward (FACTS.md section 2), one function per term.
+"""The DR-MPC reward (docs/background.md, section 4), one function per term.
 
 Every step's reward is the sum of the terms returned by :func:`step_reward`.
 Human-avoidance terms are unscaled; the path terms (progress, deviation,

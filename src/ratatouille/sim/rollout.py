@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..paths import PathPolyline
-from .world import unicycle_step, wrap_angle
+from ratatouille.core.paths import PathPolyline
+from ratatouille.core.geometry import wrap_angle
 
 
 def rollout(pose: np.ndarray, actions: np.ndarray, dt: float) -> np.ndarray:

@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from ..paths import PathPolyline, circle_path, straight_path
+from ratatouille.core.paths import PathPolyline, circle_path, straight_path
 from .reward import RewardConfig
-from .world import SimConfig
+from .config import SimConfig
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 _KEYS = {"name", "group", "path", "static", "regular", "aggressive", "seeds", "static_positions",

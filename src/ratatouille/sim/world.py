@@ -1,7 +1,7 @@
 """One simulated episode: a unicycle robot following a path among ORCA humans.
 
 Humans are holonomic ORCA agents driven by pyrvo (RVO2) with the DR-MPC
-parameters of FACTS.md section 2. The robot is a pyrvo agent too, so humans see
+parameters of docs/background.md, section 3. The robot is a pyrvo agent too, so humans see
 it with its real velocity, but its position is overwritten every step by the
 unicycle model: it does not cooperate, humans assume it does (as in DR-MPC).
 Static humans are polygon obstacles for ORCA, so dynamic humans avoid them
@@ -13,92 +13,22 @@ episode seed; pyrvo itself is deterministic, so a seed fixes the episode.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
 import pyrvo
 
-from ..paths import PathPolyline
-from ..state import PolicyState, StateConfig, build_state
+from ratatouille.core.geometry import unicycle_step, wrap_angle
+from ratatouille.core.paths import PathPolyline
+from ratatouille.core.state import PolicyState, StateConfig, build_state
+from .config import SimConfig
 from .reward import RewardConfig, StepInfo, step_reward
 
 if TYPE_CHECKING:  # pragma: no cover
     from .scenarios import Scenario
 
 OUTCOMES = ("running", "goal", "collision", "corridor", "end", "stuck", "timeout")
-
-
-@dataclass(frozen=True)
-class SimConfig:
-    """Simulator and episode-rule parameters (defaults: FACTS.md section 2).
-
-    ORCA radius of a human is ``human_radius + orca_extra + safety_space``
-    (0.485 m); aggressive humans use ``aggressive_safety_space`` instead (0.0,
-    so 0.31 m: they pass the robot with about 2 cm to spare). The robot's ORCA
-    radius is ``robot_radius + orca_extra``.
-    """
-
-    dt: float = 0.25
-    robot_radius: float = 0.3
-    v_max: float = 1.0
-    omega_max: float = 1.0
-    human_radius: float = 0.3
-    human_max_speed: float = 1.0
-    human_pref_speed: float = 1.0
-    orca_extra: float = 0.01
-    safety_space: float = 0.175
-    aggressive_safety_space: float = 0.0
-    neighbor_dist: float = 10.0
-    max_neighbors: int = 10
-    time_horizon: float = 5.0
-    time_horizon_obst: float = 5.0
-    crowd_radius: float = 5.0
-    crowd_noise: float = 0.5
-    goal_noise: float = 0.3
-    goal_switch_dist: float = 0.3
-    goal_radius: float = 0.3
-    goal_angle: float = 0.5
-    max_deviation: float = 1.6
-    stuck_steps: int = 6
-    stuck_threshold: float = 0.025
-    time_per_metre: float = 3.0
-    min_time_limit: float = 20.0
-    static_margin_start: float = 2.0
-    static_margin_end: float = 1.5
-    static_min_gap: float = 1.2
-    static_lateral_noise: float = 0.05
-
-    @classmethod
-    def from_dict(cls, d: dict | None) -> "SimConfig":
-        """Build from a YAML mapping, rejecting unknown keys by name."""
-        d = dict(d or {})
-        known = {f.name for f in fields(cls)}
-        bad = sorted(set(d) - known)
-        if bad:
-            raise ValueError(f"unknown simulator option(s) {bad}; known: {sorted(known)}")
-        return replace(cls(), **d)
-
-    def time_limit(self, path_length: float) -> float:
-        """Episode time limit in seconds for a path of ``path_length`` metres."""
-        return max(self.min_time_limit, self.time_per_metre * path_length)
-
-
-def wrap_angle(a):
-    """Wrap angles to [-pi, pi)."""
-    return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi
-
-
-def unicycle_step(pose: np.ndarray, v, omega, dt: float) -> np.ndarray:
-    """Exact constant-(v, omega) arc integration; ``pose`` (..., 3) broadcasts with v, omega."""
-    x, y, th = pose[..., 0], pose[..., 1], pose[..., 2]
-    th2 = th + omega * dt
-    small = np.abs(omega) < 1e-6
-    w = np.where(small, 1.0, omega)
-    # Straight-line limit for tiny omega avoids dividing by ~0.
-    dx = np.where(small, v * dt * np.cos(th + 0.5 * omega * dt), v / w * (np.sin(th2) - np.sin(th)))
-    dy = np.where(small, v * dt * np.sin(th + 0.5 * omega * dt), -v / w * (np.cos(th2) - np.cos(th)))
-    return np.stack([x + dx, y + dy, wrap_angle(th2)], axis=-1)
 
 
 def segment_min_distance(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray) -> np.ndarray:
@@ -273,12 +203,30 @@ class World:
         return self.cfg.human_radius
 
     def state(self, config: StateConfig = StateConfig()) -> PolicyState:
-        """The policy state now, built by :func:`ratatouille.state.build_state`."""
-        t = config.history_steps
-        hist = np.array(self.human_hist[-t:])  # (L, N, 2)
+        """The policy state now, built by :func:`ratatouille.core.state.build_state`.
+
+        The histories are sampled every ``config.dt``, which must be a whole number of
+        simulator steps (equal to it by default: both take
+        :data:`ratatouille.core.state.CONTROL_PERIOD`).
+
+        Raises
+        ------
+        ValueError
+            If ``config.dt`` is not a positive multiple of the simulator's ``dt``.
+        """
+        stride = config.dt / self.cfg.dt
+        if round(stride) < 1 or abs(stride - round(stride)) > 1e-9:
+            raise ValueError(f"state period {config.dt} s is not a multiple of the simulator step {self.cfg.dt} s")
+        stride, t = int(round(stride)), config.history_steps
+
+        def sampled(seq: list) -> list:
+            # The newest entry and every stride-th one before it, oldest first.
+            return seq[-t:] if stride == 1 else seq[::-1][::stride][:t][::-1]
+
+        hist = np.array(sampled(self.human_hist))  # (L, N, 2)
         tracks = [hist[:, i] for i in range(hist.shape[1])]
-        cmds = np.array(self.cmd_hist[-t:]).reshape(-1, 2)
-        state, _ = build_state(np.array(self.pose_hist[-t:]), tracks, self.path, cmds, config, s_hint=self.s)
+        cmds = np.array(sampled(self.cmd_hist)).reshape(-1, 2)
+        state, _ = build_state(np.array(sampled(self.pose_hist)), tracks, self.path, cmds, config, s_hint=self.s)
         return state
 
     def predict_humans(self, steps: int, robot_xy: np.ndarray | None = None) -> np.ndarray:

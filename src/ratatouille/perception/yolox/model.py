@@ -4,7 +4,7 @@ Module names and parameter shapes follow the official checkpoints exactly
 (``backbone.backbone.*`` for CSPDarknet, ``backbone.*`` for the PAFPN, ``head.*``), so an
 official ``state_dict`` loads with :func:`..loading.load_yolox_state_dict`. Written from the
 published architecture (Ge et al. 2021, "YOLOX: Exceeding YOLO Series in 2021") and the key
-names/shapes in ``shared/reference/yolox``; no code of the official project is used.
+names/shapes listed in ``test/data/yolox`` (see its README); no code of the official project is used.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """``ratatouille replay BAG``: a recorded session's mux inputs into override_mux + fake_jackal.
 
 Launches ``params/stacks/replay_mux.yaml`` (bag player, override mux, fake Jackal, recorder of
-the outputs) through :class:`ratatouille.launch.Launcher`, with the mux's autonomous source
+the outputs) through :class:`ratatouille.stack.launch.Launcher`, with the mux's autonomous source
 taken from the bag and the Jackal started at the recorded odometry pose, then compares the
 replayed commands and odometry with the recorded ones (:mod:`ratatouille.bags.replay`).
 """
@@ -17,8 +17,9 @@ from pathlib import Path
 
 import yaml
 
-from .extract import BagError
-from .replay import (COMMAND_TOPIC, MUX_INPUTS, ODOM_TOPIC, STATUS_TOPIC, CommandComparison,
+from ratatouille.bags.extract import BagError
+from ratatouille.runtime.mux import MuxConfig
+from ratatouille.bags.replay import (COMMAND_TOPIC, MUX_INPUTS, ODOM_TOPIC, STATUS_TOPIC, CommandComparison,
                      OdometryComparison, autonomous_source, bag_topics, commands_of, compare_commands,
                      compare_odometry, comparison_start, poses_of, read_messages, recorder_lag)
 
@@ -85,7 +86,8 @@ def _mux_timeout(params_file: Path) -> float:
     """The longest source timeout of the mux parameters (how far back an output can depend)."""
     data = yaml.safe_load(params_file.read_text()) or {}
     p = next(iter(data.values()), {}).get("ros__parameters", {})
-    return max(float(p.get("joy_timeout", 0.5)), float(p.get("autonomous_timeout", 0.5)))
+    d = MuxConfig()
+    return max(float(p.get("joy_timeout", d.joy_timeout)), float(p.get("autonomous_timeout", d.autonomous_timeout)))
 
 
 def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | None = None,
@@ -99,7 +101,7 @@ def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | No
         The bag cannot be read, has no mux output to compare with, or no autonomous source; or
         the stack failed (the message names the node and the log directory).
     """
-    from ..launch import Launcher, load_stack, resolve, stack_env
+    from ratatouille.stack.launch import Launcher, load_stack, resolve, stack_env
 
     bag = Path(bag)
     topics = bag_topics(bag)

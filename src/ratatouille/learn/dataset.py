@@ -8,7 +8,7 @@ steps, P path nodes, H_max stored chunk length:
 key                 shape / dtype      meaning
 ==================  =================  ===========================================
 ``meta``            str (JSON)         format tag, version, StateConfig, H_max
-``path``            (M, P, 4) f32      path nodes (see :mod:`ratatouille.state`)
+``path``            (M, P, 4) f32      path nodes (see :mod:`ratatouille.core.state`)
 ``robot_history``   (M, T, 2) f32      robot positions, oldest first
 ``robot_len``       (M,) i64           valid rows of ``robot_history``
 ``command_history`` (M, T, 2) f32      executed commands, oldest first
@@ -41,12 +41,10 @@ from typing import Sequence
 import numpy as np
 import torch
 
-from .state import PolicyState, StateBatch, StateConfig
+from ratatouille.core.state import PolicyState, StateBatch, StateConfig
 
 FORMAT = "ratatouille-demos"
 VERSION = 1
-SOURCE_MPC = 0
-SOURCE_EXPERT = 1
 DEFAULT_MAX_HORIZON = 5
 
 

@@ -9,7 +9,8 @@
    shipped model in ``models/``), beside the expert and the MPC, and print SR,
    CPM, NT and normalised reward.
 
-This is the README's main job until the ROS node stack runs the same loop.
+No ROS: the offline pipeline only (the main job, the node stack closed loop, is
+:mod:`ratatouille.stack.stack_eval`).
 """
 
 from __future__ import annotations
@@ -19,16 +20,18 @@ import json
 import time
 from pathlib import Path
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+from ratatouille import REPO_ROOT
+
+MODELS_DIR = REPO_ROOT / "models"
 
 
 def run_demo(args: argparse.Namespace) -> int:
-    from .presets import make_config, scaled_schedule
-    from .sim.cli import format_table
-    from .sim.collect import collect
-    from .sim.evaluate import evaluate, expert_reference, make_closed_loop_evaluator
-    from .sim.scenarios import load_scenarios
-    from .train import train
+    from ratatouille.learn.presets import make_config, scaled_schedule
+    from ratatouille.sim.metrics import format_table
+    from ratatouille.sim.collect import collect
+    from ratatouille.sim.evaluate import evaluate, expert_reference, make_closed_loop_evaluator
+    from ratatouille.sim.scenarios import load_scenarios
+    from ratatouille.learn.train import train
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -72,7 +75,7 @@ def run_demo(args: argparse.Namespace) -> int:
 
 
 def add_subcommand(sub) -> None:
-    p = sub.add_parser("demo", help="collect -> train -> evaluate closed loop (the main job)")
+    p = sub.add_parser("demo", help="collect -> train -> evaluate closed loop, offline (no ROS)")
     p.add_argument("--out", default="runs/demo", help="working directory (re-used: demos are kept)")
     p.add_argument("--scenarios", default="suite27", help="scenario file or shipped suite")
     p.add_argument("--repeats", type=int, default=2, help="demonstration episodes per scenario type")

@@ -39,7 +39,7 @@ def run_stack_episodes(items, scenarios_source: str, stack_file: str = DEFAULT_S
     list of EpisodeResult
         In ``items`` order; an episode whose stack failed gets outcome ``stack_error``.
     """
-    from .sim.metrics import EpisodeResult
+    from ratatouille.sim.metrics import EpisodeResult
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -81,10 +81,10 @@ def run_stack_episodes(items, scenarios_source: str, stack_file: str = DEFAULT_S
 
 
 def stack_eval_main(args) -> int:
-    from .sim.cli import format_table
-    from .sim.evaluate import evaluate, expert_reference
-    from .sim.metrics import summarize
-    from .sim.scenarios import episodes, load_scenarios
+    from ratatouille.sim.metrics import format_table
+    from ratatouille.sim.evaluate import evaluate, expert_reference
+    from ratatouille.sim.metrics import summarize
+    from ratatouille.sim.scenarios import episodes, load_scenarios
 
     suite = load_scenarios(args.scenarios)
     names = args.scenario or [n for n in DEFAULT_SCENARIOS if any(sc.name == n for sc in suite)] \
@@ -99,7 +99,8 @@ def stack_eval_main(args) -> int:
     items = episodes(chosen)
     print(f"[stack-eval] {len(items)} episodes through {args.stack} with {args.checkpoint} "
           f"(real-time factor {args.real_time_factor})", flush=True)
-    overrides = {"policy": {"checkpoint": checkpoint}}
+    # The state node builds its states to the checkpoint's contract: both get the same file.
+    overrides = {"policy": {"checkpoint": checkpoint}, "state": {"checkpoint": checkpoint}}
     results = run_stack_episodes(items, args.scenarios, args.stack, overrides, args.real_time_factor,
                                  args.out, echo=None if args.quiet else __import__("sys").stdout)
     reference = expert_reference(chosen)

@@ -6,7 +6,7 @@ when people require it. In simulation that person is the existing mix driver
 takes over past its cost threshold, hands back after it stays calm); nothing here plans.
 :class:`ExpertJoystick` turns each of its decisions into what a joystick would send: while the
 expert drives, the deadman held and the axes set so that the mux's teleop mapping
-(:class:`ratatouille.mux.JoyMapping`, as teleop_twist_joy) gives back the expert's (v, omega);
+(:class:`ratatouille.runtime.mux.JoyMapping`, as teleop_twist_joy) gives back the expert's (v, omega);
 otherwise every button released (the mux falls back to the MPC).
 """
 
@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..dataset import SOURCE_EXPERT
-from ..mux import JoyMapping
+from ratatouille.core.sources import SOURCE_EXPERT
+from ratatouille.runtime.mux import JoyMapping
 from ..sim.drivers import MixDriver
 from ..sim.world import World
 

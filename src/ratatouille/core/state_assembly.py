@@ -3,7 +3,7 @@
 :class:`StateAssembler` is what the ROS state node runs every ``dt`` (0.25 s). It holds the
 latest input of each kind (robot pose, executed command, tracks, taught path) as the callbacks
 deliver them and, at each :meth:`StateAssembler.assemble` tick, samples them into histories at
-the state period and calls :func:`ratatouille.state.build_state` -- the one state builder -- on
+the state period and calls :func:`ratatouille.core.state.build_state` -- the one state builder -- on
 those histories. Nothing else is computed here, so the state equals ``build_state`` on the same
 sampled inputs exactly.
 

@@ -34,12 +34,12 @@ from tqdm import tqdm
 
 from .dataset import DemoDataset
 from .perturbation import periodic_perturbation
-from .policy import RatatouillePolicy
-from .policy.checkpoint import build_from_payload, policy_payload, read_checkpoint, save_policy
-from .presets import TrainConfig
-from .state import StateBatch
+from ratatouille.policy import RatatouillePolicy
+from ratatouille.policy.checkpoint import build_from_payload, policy_payload, read_checkpoint, save_policy
+from .config import TrainConfig
+from ratatouille.core.state import StateBatch
 
-log = logging.getLogger("ratatouille.train")
+log = logging.getLogger("ratatouille.learn.train")
 
 Evaluator = Callable[[RatatouillePolicy], dict]   # returns at least {"score": float}; higher is better
 
@@ -174,7 +174,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     Parameters
     ----------
     cfg : TrainConfig
-    data_path : path of a dataset written by :class:`~ratatouille.dataset.DatasetWriter`
+    data_path : path of a dataset written by :class:`~ratatouille.learn.dataset.DatasetWriter`
     out_dir : run directory (see the module docstring)
     resume : continue from ``out_dir/last.pt`` when it exists (exact resume)
     evaluator : closed-loop scorer used when ``cfg.best_metric == "closed_loop"``
@@ -319,7 +319,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         save_policy(out / "policy.pt", final, {"preset": cfg.preset, "step": step, "best_score": best_score,
                                                "train_config": cfg.to_dict()})
         try:
-            from .plots import plot_training_curves
+            from ratatouille.learn.curves import plot_training_curves
             plot_training_curves(out)
         except Exception as exc:  # a plot must never lose a finished run
             log.warning("could not plot the training curves: %s", exc)

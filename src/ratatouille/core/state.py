@@ -28,7 +28,12 @@ from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
+from .geometry import world_to_robot
 from .paths import PathPolyline
+
+#: The control period (s): the state's history spacing, the simulator step and the policy's
+#: action step. The one place it is written; every config takes its default from here.
+CONTROL_PERIOD = 0.25
 
 if TYPE_CHECKING:  # torch is imported where batches are built, so ROS nodes start without it
     import torch
@@ -36,13 +41,13 @@ if TYPE_CHECKING:  # torch is imported where batches are built, so ROS nodes sta
 
 @dataclass(frozen=True)
 class StateConfig:
-    """Shape of the policy state (paper and FACTS.md section 2 defaults)."""
+    """Shape of the policy state (defaults: docs/background.md, sections 1 and 2)."""
 
     path_nodes_behind: int = 5
     path_nodes_ahead: int = 20
     path_spacing: float = 0.2
     history_steps: int = 10
-    dt: float = 0.25
+    dt: float = CONTROL_PERIOD
 
     def __post_init__(self) -> None:
         if self.path_nodes_behind < 0 or self.path_nodes_ahead < 1:
@@ -118,13 +123,6 @@ def empty_state(config: StateConfig = StateConfig()) -> PolicyState:
     path[:, 2] = 1.0
     return PolicyState(path, np.zeros((t, 2), np.float32), 1, np.zeros((t, 2), np.float32), 0,
                        np.zeros((0, t, 2), np.float32), np.zeros(0, np.int64))
-
-
-def world_to_robot(points: np.ndarray, pose: np.ndarray) -> np.ndarray:
-    """Express world-frame (..., 2) points in the frame of robot ``pose`` = (x, y, theta)."""
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    d = np.asarray(points, dtype=np.float64) - pose[:2]
-    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
 
 
 def _left_aligned(rows: np.ndarray, t: int) -> tuple[np.ndarray, int]:

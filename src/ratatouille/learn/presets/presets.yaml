@@ -1,5 +1,5 @@
 # Training presets: the paper's 11 models and the H sweep, as overrides of the
-# Ratatouille defaults in ratatouille.presets.TrainConfig. Configs are data.
+# Ratatouille defaults in ratatouille.learn.presets.TrainConfig. Configs are data.
 #
 # Schedules keep the paper's ratios: perturbation period P = steps / 40 and the
 # decay start D = 0.375 * steps (paper: 2M steps, P = 50k, D = 750k).

@@ -1,20 +1,15 @@
-"""Training configuration and the presets of the paper's models.
+"""The configuration of one training run (:class:`TrainConfig`): every knob, validated.
 
-:class:`TrainConfig` holds every knob of a run; ``presets/presets.yaml`` holds
-the paper's models (as overrides of the Ratatouille defaults) and the
-schedules. ``make_config("base", "cpu")`` builds one.
+Presets (``presets/presets.yaml``, :mod:`ratatouille.learn.presets`) are overrides of these
+defaults; the trainer (:mod:`ratatouille.learn.train`) reads nothing else.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field, fields, replace
-from importlib import resources
+from dataclasses import asdict, dataclass, field, fields
 
-import yaml
-
-from .policy.config import PolicyConfig
-from .state import StateConfig
+from ratatouille.policy.config import PolicyConfig
 
 OPTIMIZERS = ("adamw", "adam")
 BEST_METRICS = ("val_loss", "closed_loop")
@@ -112,48 +107,3 @@ class TrainConfig:
         if isinstance(d.get("policy"), dict):
             d["policy"] = PolicyConfig.from_dict(d["policy"])
         return cls(**d)
-
-
-def _load_presets() -> dict:
-    text = resources.files("ratatouille").joinpath("presets/presets.yaml").read_text()
-    return yaml.safe_load(text)
-
-
-def preset_names() -> list[str]:
-    return list(_load_presets()["models"])
-
-
-def schedule_names() -> list[str]:
-    return list(_load_presets()["schedules"])
-
-
-def scaled_schedule(steps: int) -> dict:
-    """Schedule fields for a run of ``steps`` with the paper's ratios (P = steps/40, D = 0.375 steps).
-
-    ``steps`` is rounded up to a multiple of 80 so that P is a multiple of ``eval_every`` (P / 2).
-    """
-    steps = max(80, -(-steps // 80) * 80)
-    period = steps // 40
-    return {"steps": steps, "perturb_period": period, "perturb_decay_start": int(0.375 * steps),
-            "eval_every": period // 2, "log_every": max(1, period // 4), "checkpoint_every": period * 5}
-
-
-def make_config(preset: str, schedule: str = "cpu", state: StateConfig | None = None,
-                **overrides) -> TrainConfig:
-    """The :class:`TrainConfig` of a named model and schedule, with optional overrides.
-
-    ``overrides`` may hold any TrainConfig field; ``policy`` may be a dict of
-    PolicyConfig fields merged over the preset's.
-    """
-    data = _load_presets()
-    if preset not in data["models"]:
-        raise ValueError(f"unknown preset {preset!r}; known: {', '.join(data['models'])}")
-    if schedule not in data["schedules"]:
-        raise ValueError(f"unknown schedule {schedule!r}; known: {', '.join(data['schedules'])}")
-    model = dict(data["models"][preset] or {})
-    policy_over = {**(model.pop("policy", None) or {}), **(overrides.pop("policy", None) or {})}
-    policy = replace(PolicyConfig(), **policy_over)
-    if state is not None:
-        policy = replace(policy, state=state)
-    merged = {**data["schedules"][schedule], **model, **overrides}
-    return TrainConfig(preset=preset, schedule=schedule, policy=policy, **merged)

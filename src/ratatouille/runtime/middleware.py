@@ -8,10 +8,11 @@ Set before ``rclpy.init`` creates the process's participant; a user's own
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from typing import MutableMapping
 
-FASTDDS_PROFILE = Path(__file__).resolve().parents[2] / "params" / "fastdds.xml"
+from ratatouille import REPO_ROOT
+
+FASTDDS_PROFILE = REPO_ROOT / "params" / "fastdds.xml"
 
 
 def dds_environment(env: MutableMapping[str, str] | None = None) -> MutableMapping[str, str]:

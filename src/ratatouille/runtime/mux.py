@@ -3,7 +3,7 @@
 ROS-free: the ``override_mux`` node feeds it plain values and the node clock's time, so
 every decision is a deterministic function of the inputs and ``now`` (tested without ROS).
 
-Semantics follow the Jackal's twist_mux (FACTS.md section 3) with the differences the
+Semantics follow the Jackal's twist_mux (docs/background.md, section 6) with the differences the
 project needs:
 
 * priority: e-stop lock > joystick (while its deadman is held) > autonomous source

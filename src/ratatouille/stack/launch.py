@@ -39,9 +39,10 @@ from typing import TextIO
 
 import yaml
 
-from ratatouille.middleware import dds_environment
+from ratatouille import REPO_ROOT
+from ratatouille.runtime.middleware import dds_environment
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = REPO_ROOT
 
 
 @dataclass
@@ -258,7 +259,7 @@ def launch_main(args) -> int:
 
 
 def add_subcommand(sub) -> None:
-    p = sub.add_parser("launch", help="start a stack of nodes (see ratatouille.launch)")
+    p = sub.add_parser("launch", help="start a stack of nodes (see ratatouille.stack.launch)")
     p.add_argument("config", help="stack file, e.g. params/stacks/sim_policy.yaml")
     p.add_argument("--set", action="append", metavar="NODE.PARAM=VALUE", help="parameter override")
     p.add_argument("--domain", type=int, help="ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID or a random one)")

@@ -5,7 +5,7 @@ ROS-free; the ``fake_jackal`` node wraps it. The defaults are the Jackal's
 (diff_drive_controller): linear.x max velocity 2.0 m/s and max acceleration 20.0 m/s^2,
 angular.z max velocity 4.0 rad/s and max acceleration 25.0 rad/s^2, with min values
 defaulting to -max (so the platform itself can reverse; the override mux is what keeps the
-policy's commands non-negative). The command timeout is 0.5 s, as FACTS.md section 3 gives
+policy's commands non-negative). The command timeout is 0.5 s, as docs/background.md, section 5 gives
 for the Jazzy platform controller (the older ROS 1 control.yaml used 0.25 s).
 
 The model integrates at a fixed step (``1 / rate_hz``, 50 Hz by default) with the exact
@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .sim.world import unicycle_step, wrap_angle
+from ratatouille.core.geometry import unicycle_step, wrap_angle
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ Pipeline per tracker step (called at a fixed rate, default 10 Hz):
 4. -> ``norfair.Tracker.update`` with one ``Detection(points=[[x, y]])`` per person and the
    ``"euclidean"`` distance (threshold in metres).
 
-norfair's Kalman filter advances by dt = 1 per ``update`` (FACTS.md section 4), so its state is in
+norfair's Kalman filter advances by dt = 1 per ``update`` (docs/background.md, section 9), so its state is in
 metres and metres *per step*: :class:`HumanTracker` calls it once per period, coasts missed periods
 with empty updates, and scales the velocity by the rate to report m/s. The filter is built here
 (:class:`MetricKalmanFilterFactory`) with a constant-velocity model whose noise is stated in
@@ -29,6 +29,8 @@ import numpy as np
 from filterpy.kalman import KalmanFilter
 from norfair import Detection, Tracker
 from norfair.filter import FilterFactory
+
+from ratatouille.core.geometry import robot_to_world
 
 
 @dataclass(frozen=True)
@@ -162,9 +164,7 @@ def sensor_to_world(points: np.ndarray, robot_pose: np.ndarray, sensor_xyz=(0.0,
     if p.shape[1] == 2:
         p = np.column_stack([p, np.zeros(len(p))])
     base = p @ rotation_rpy(*sensor_rpy).T + np.asarray(sensor_xyz, dtype=np.float64)
-    c, s = math.cos(robot_pose[2]), math.sin(robot_pose[2])
-    return np.column_stack([robot_pose[0] + c * base[:, 0] - s * base[:, 1],
-                            robot_pose[1] + s * base[:, 0] + c * base[:, 1]])
+    return robot_to_world(base[:, :2], np.asarray(robot_pose, dtype=np.float64))
 
 
 class HumanTracker:

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .state import CONTROL_PERIOD
+
 MODES = ("receding", "ensemble")
 
 
@@ -41,7 +43,7 @@ class ChunkExecutionConfig:
 
     mode: str = "receding"
     ensemble_m: float = 0.1
-    dt: float = 0.25
+    dt: float = CONTROL_PERIOD
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:

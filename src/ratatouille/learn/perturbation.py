@@ -10,7 +10,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .policy import PolicyConfig, RatatouillePolicy
+from ratatouille.policy import PolicyConfig, RatatouillePolicy
 
 
 def perturbation_alpha(step: int, alpha: float, decay: float, decay_start: int, period: int) -> float:

@@ -2,9 +2,9 @@
 
 A taught Teach & Repeat path is a polyline of world-frame (x, y) vertices. The
 policy sees it as poses sampled at a fixed spacing around the robot's closest
-point on the path (FACTS.md section 2). This module is the one place where that
+point on the path (docs/background.md, section 2). This module is the one place where that
 geometry lives; the simulator, the ROS state node and the bag extractor all use
-it through :func:`ratatouille.state.build_state`.
+it through :func:`ratatouille.core.state.build_state`.
 """
 
 from __future__ import annotations
