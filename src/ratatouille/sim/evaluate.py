@@ -15,6 +15,7 @@ import hashlib
 import json
 import multiprocessing as mp
 import os
+import platform
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict
 from pathlib import Path
@@ -150,12 +151,59 @@ def cache_dir() -> Path:
     return Path(os.environ.get("RATATOUILLE_CACHE", Path.home() / ".cache" / "ratatouille"))
 
 
+#: The modules whose code decides an expert episode's return: a change to any of them makes
+#: every cached return stale.
+_REFERENCE_MODULES = ("ratatouille.core.geometry", "ratatouille.core.paths", "ratatouille.core.state",
+                      "ratatouille.sim.config", "ratatouille.sim.drivers", "ratatouille.sim.expert",
+                      "ratatouille.sim.metrics", "ratatouille.sim.mpc", "ratatouille.sim.reward",
+                      "ratatouille.sim.rollout", "ratatouille.sim.scenarios", "ratatouille.sim.world")
+
+
+def _cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def reference_fingerprint() -> dict:
+    """Everything that changes an expert return besides the episode itself.
+
+    The simulator's code, the numeric libraries' versions and the CPU model: the same episode
+    gives bit-identical returns on every run of one machine and with any number of workers, but
+    not across CPUs (vectorised maths differs in the last bits, and a CEM expert amplifies that).
+    A cache made elsewhere is rebuilt here rather than compared.
+    """
+    import importlib
+
+    code = hashlib.sha256()
+    for name in _REFERENCE_MODULES:
+        code.update(Path(importlib.import_module(name).__file__).read_bytes())
+    import pyrvo
+
+    return {"sim_version": SIM_VERSION, "code_sha256": code.hexdigest(), "python": platform.python_version(),
+            "numpy": np.__version__, "pyrvo": getattr(pyrvo, "__version__", _dist_version("pyrvo")),
+            "machine": platform.machine(), "cpu": _cpu_model()}
+
+
+def _dist_version(name: str) -> str:
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return "unknown"
+
+
 def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: bool = True,
                      progress_bar: bool = False) -> dict:
     """The expert's return on every episode of ``scenarios``: ``EpisodeResult.key`` -> return.
 
-    Returns are cached on disk by a hash of each episode's full specification
-    and :data:`SIM_VERSION`, so only new episodes are simulated.
+    Returns are cached on disk by a hash of each episode's full specification, under the
+    :func:`reference_fingerprint` of this code on this machine; a cache with another
+    fingerprint is stale and rebuilt, so only new episodes are simulated.
     """
     cache = _read_cache() if use_cache else {}
     items = episodes(scenarios)
@@ -169,20 +217,29 @@ def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: boo
     return {f"{sc.name}|{seed}": cache[_episode_key(sc, seed)] for sc, seed in items}
 
 
+def _cache_path() -> Path:
+    return cache_dir() / "expert_reference.json"
+
+
 def _read_cache() -> dict:
-    path = cache_dir() / "expert_reference.json"
+    """The cached returns made under this fingerprint ({} when missing, corrupt or stale)."""
+    path = _cache_path()
     try:
-        return json.loads(path.read_text()) if path.exists() else {}
+        doc = json.loads(path.read_text()) if path.exists() else {}
     except (OSError, ValueError):
         return {}  # a corrupt cache is rebuilt, never trusted
+    if not isinstance(doc, dict) or doc.get("fingerprint") != reference_fingerprint():
+        return {}  # made by other code, libraries or another CPU: rebuilt, never compared
+    returns = doc.get("returns")
+    return dict(returns) if isinstance(returns, dict) else {}
 
 
 def _write_cache(new: dict) -> None:
-    path = cache_dir() / "expert_reference.json"
-    cache = {**_read_cache(), **new}
+    path = _cache_path()
+    doc = {"fingerprint": reference_fingerprint(), "returns": {**_read_cache(), **new}}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(cache))
+    tmp.write_text(json.dumps(doc, indent=1, sort_keys=True))
     tmp.replace(path)  # atomic: concurrent readers see the old or the new file
 
 

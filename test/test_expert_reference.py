@@ -1,0 +1,79 @@
+"""The expert reference: bit-identical returns per machine, a cache keyed by what changes them."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from ratatouille.sim import evaluate as ev
+from ratatouille.sim.evaluate import expert_reference, reference_fingerprint, run_parallel
+from ratatouille.sim.config import SimConfig
+from ratatouille.sim.scenarios import Scenario
+
+_SHORT = SimConfig(static_margin_start=1.5, static_margin_end=1.0)   # a 4 m path holds a static human
+SCENES = [Scenario("line", {"type": "straight", "length": 4.0}, static=1, regular=1, aggressive=1, seeds=[7, 8],
+                   sim=_SHORT),
+          Scenario("ring", {"type": "circle", "diameter": 3.0}, regular=2, seeds=[9], sim=_SHORT)]
+
+
+@pytest.fixture(scope="module")
+def items():
+    return [(sc, s) for sc in SCENES for s in sc.seeds]
+
+
+@pytest.fixture(scope="module")
+def first_run(items):
+    res, _ = run_parallel("expert", items, workers=1)
+    return [r.to_dict() for r in res]
+
+
+def test_the_expert_gives_identical_episodes_twice_in_a_row(items, first_run):
+    again, _ = run_parallel("expert", items, workers=1)
+    assert [r.to_dict() for r in again] == first_run
+
+
+def test_the_expert_gives_identical_episodes_with_two_workers(items, first_run):
+    two, _ = run_parallel("expert", items, workers=2)
+    assert [r.to_dict() for r in two] == first_run
+
+
+def test_the_cache_is_used_under_its_own_fingerprint(items, first_run, tmp_path, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    ref = expert_reference(SCENES)
+    assert list(ref.values()) == [e["reward"] for e in first_run]
+    doc = json.loads((tmp_path / "expert_reference.json").read_text())
+    assert doc["fingerprint"] == reference_fingerprint()
+    # Poison the cached returns: a fresh call under the same fingerprint must return them unchanged.
+    doc["returns"] = {k: 123.0 for k in doc["returns"]}
+    (tmp_path / "expert_reference.json").write_text(json.dumps(doc))
+    assert set(expert_reference(SCENES).values()) == {123.0}
+
+
+@pytest.mark.parametrize("stale", [
+    lambda doc, mp: mp.setattr(ev, "_cpu_model", lambda: "another CPU"),
+    lambda doc, mp: mp.setattr(ev, "SIM_VERSION", "sim-0"),
+    lambda doc, mp: mp.setattr(ev.np, "__version__", "0.0.1"),
+])
+def test_a_cache_made_elsewhere_is_rebuilt_not_trusted(items, first_run, tmp_path, monkeypatch, stale):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    expert_reference(SCENES)
+    path = tmp_path / "expert_reference.json"
+    doc = json.loads(path.read_text())
+    doc["returns"] = {k: 123.0 for k in doc["returns"]}
+    path.write_text(json.dumps(doc))
+    stale(doc, monkeypatch)
+    assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
+    assert json.loads(path.read_text())["fingerprint"] == reference_fingerprint()
+
+
+def test_the_old_flat_cache_format_is_stale(items, first_run, tmp_path, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    (tmp_path / "expert_reference.json").write_text(json.dumps({"abc": 1.0}))
+    assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
+
+
+def test_the_fingerprint_names_code_libraries_and_cpu():
+    fp = reference_fingerprint()
+    assert {"sim_version", "code_sha256", "numpy", "pyrvo", "python", "cpu", "machine"} <= set(fp)
+    assert len(fp["code_sha256"]) == 64 and fp["cpu"]
