@@ -8,6 +8,11 @@ straightforward per-state implementation (:mod:`ratatouille.policy.reference`):
 
 Goal (issue 2): p99 <= 2 ms at 30 humans; >= 20,000 states/s batched.
 
+The safety shield (:mod:`ratatouille.core.shield`) is timed beside the policy on the same states:
+``shield_*`` is its decision alone on the network's modes (all 27 for the hybrid head), and
+``with_shield_*`` the forward pass plus the decision, as the policy node runs them.
+Goal (shield): <= 0.5 ms added p99 at 30 humans.
+
     python bench/policy_latency.py [--quick] [--checkpoint models/x.pt]
 """
 
@@ -23,6 +28,7 @@ import torch
 from common import make_state, percentiles
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
 from ratatouille.policy.reference import reference_forward
+from ratatouille.core.shield import SafetyShield
 from ratatouille.core.state import collate_states
 
 
@@ -49,14 +55,32 @@ def main() -> None:
     rng = np.random.default_rng(0)
     print(f"policy: head={policy.config.head} H={policy.config.horizon} threads=1 reps={reps}")
 
-    single = {}
+    shield = SafetyShield(dt=policy.config.state.dt)
+
+    def node_step(state):
+        """What the policy node runs per state: the forward pass, then the shield on every mode."""
+        with torch.inference_mode():
+            out = policy(collate_states([state]))
+        return shield.decide(out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64),
+                             state)
+
+    single, shielded = {}, {}
     for n in (0, 5, 15, 30):
         state = make_state(rng, n)
         fast = percentiles(time_calls(lambda: policy.predict_action_chunk(state), reps))
         base = percentiles(time_calls(lambda: reference_forward(policy, state), max(reps // 10, 20), 3))
         single[n] = {**fast, "baseline_p50_ms": base["p50_ms"], "speedup_p50": base["p50_ms"] / fast["p50_ms"]}
+        with torch.inference_mode():
+            out = policy(collate_states([state]))
+        probs, modes = out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64)
+        alone = percentiles(time_calls(lambda: shield.decide(probs, modes, state), reps))
+        both = percentiles(time_calls(lambda: node_step(state), reps))
+        shielded[n] = {"shield_p50_ms": alone["p50_ms"], "shield_p99_ms": alone["p99_ms"],
+                       "with_shield_p50_ms": both["p50_ms"], "with_shield_p99_ms": both["p99_ms"]}
         print(f"{n:2d} humans: p50 {fast['p50_ms']:.3f} ms  p99 {fast['p99_ms']:.3f} ms  "
-              f"(baseline p50 {base['p50_ms']:.3f} ms, x{single[n]['speedup_p50']:.1f})")
+              f"(baseline p50 {base['p50_ms']:.3f} ms, x{single[n]['speedup_p50']:.1f}); "
+              f"shield alone p50 {alone['p50_ms']:.3f} ms p99 {alone['p99_ms']:.3f} ms, "
+              f"forward + shield p99 {both['p99_ms']:.3f} ms")
 
     states = [make_state(rng, int(rng.integers(0, 16))) for _ in range(256)]
     batch = collate_states(states)
@@ -73,7 +97,12 @@ def main() -> None:
                "speedup_p50_30_humans": single[30]["speedup_p50"],
                "batched_states_per_s": per_s, "baseline_states_per_s": base_per_s,
                "batched_speedup": per_s / base_per_s,
-               "goal_p99_le_2ms": single[30]["p99_ms"] <= 2.0, "goal_ge_20k_per_s": per_s >= 20_000}
+               "goal_p99_le_2ms": single[30]["p99_ms"] <= 2.0, "goal_ge_20k_per_s": per_s >= 20_000,
+               "shield_p50_ms_30_humans": shielded[30]["shield_p50_ms"],
+               "shield_p99_ms_30_humans": shielded[30]["shield_p99_ms"],
+               "with_shield_p99_ms_30_humans": shielded[30]["with_shield_p99_ms"],
+               "shield_p99_ms": {str(n): v["shield_p99_ms"] for n, v in shielded.items()},
+               "goal_shield_p99_le_0_5ms": shielded[30]["shield_p99_ms"] <= 0.5}
     print(json.dumps(summary))
 
 

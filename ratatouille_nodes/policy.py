@@ -2,11 +2,15 @@
 
 Subscribes to `/ratatouille/state` (ratatouille_msgs/PolicyState); for each fresh, well-formed
 state it runs the model loaded from `checkpoint` (a policy file, see
-:func:`ratatouille.policy.load_policy`), picks the most probable candidate chunk, turns it into
-this step's command with :class:`ratatouille.core.chunk_execution.ChunkExecutor` (receding horizon
-by default, `execution_mode: ensemble` for temporal ensembling) and publishes
-`/ratatouille/policy/cmd_vel` (TwistStamped, frame `base_link`) and
-`/ratatouille/policy/action_chunk` (ActionChunk, stamped with the state's stamp).
+:func:`ratatouille.policy.load_policy`), lets the safety shield
+(:class:`ratatouille.core.shield.SafetyShield`, parameters `shield.*`, on by default) pick the
+most probable candidate chunk that keeps `shield.margin` from the state's humans (slowed down, or
+a stop, when none does), turns it into this step's command with
+:class:`ratatouille.core.chunk_execution.ChunkExecutor` (receding horizon by default,
+`execution_mode: ensemble` for temporal ensembling) and publishes `/ratatouille/policy/cmd_vel`
+(TwistStamped, frame `base_link`), `/ratatouille/policy/action_chunk` (ActionChunk, the executed
+chunk, stamped with the state's stamp) and `/ratatouille/policy/shield` (ShieldStatus: the chosen
+mode, its probability rank, its predicted clearance, whether the shield intervened).
 
 Safety: a watchdog (`watchdog_rate_hz`) publishes a zero command whenever the latest good
 state is older than `state_timeout` (0.5 s, its header stamp against the node clock) or none
@@ -23,12 +27,13 @@ import numpy as np
 import torch
 from geometry_msgs.msg import TwistStamped
 from rclpy.node import Node
-from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg
+from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, ShieldStatus
 
 from ratatouille.core import topics
 from ratatouille.core.chunk_execution import MODES, ChunkExecutionConfig, ChunkExecutor
 from ratatouille.core.contract import SHIPPED_POLICY
 from ratatouille.core.messages import policy_state_from_msg, stamp_seconds
+from ratatouille.core.shield import SafetyShield, ShieldConfig
 from ratatouille.core.state import collate_states, empty_state
 from ratatouille.policy import load_policy
 
@@ -49,6 +54,7 @@ class PolicyNodeParams:
     state_topic: str = topics.STATE
     cmd_topic: str = topics.POLICY_COMMAND
     chunk_topic: str = topics.POLICY_CHUNK
+    shield_topic: str = topics.POLICY_SHIELD
 
     def __post_init__(self) -> None:
         if self.execution_mode not in MODES:
@@ -69,6 +75,7 @@ class PolicyNode(Node):
     def __init__(self):
         super().__init__(self.NAME)
         p = self.p = declare_config(self, PolicyNodeParams)
+        shield_config = declare_config(self, ShieldConfig, prefix="shield.")
         torch.set_num_threads(p.torch_threads)
         self.policy = None
         self.load_error = ""
@@ -91,10 +98,16 @@ class PolicyNode(Node):
         period = {"dt": self.policy.config.state.dt} if self.policy is not None else {}
         self.executor_ = ChunkExecutor(ChunkExecutionConfig(mode=p.execution_mode, ensemble_m=p.ensemble_m,
                                                             **period))
+        # The shield checks every predicted mode against the tracked humans before the executor
+        # turns the chosen chunk into this step's command (ratatouille.core.shield).
+        self.shield = SafetyShield(shield_config, **period)
+        self.get_logger().info(f"safety shield {'on' if shield_config.enabled else 'OFF'}: margin "
+                               f"{shield_config.margin} m between surfaces")
         self.last_good_stamp: float | None = None   # header stamp of the last state acted on
         self.stopped = True
         self.cmd_pub = self.create_publisher(TwistStamped, p.cmd_topic, RELIABLE_QOS)
         self.chunk_pub = self.create_publisher(ActionChunk, p.chunk_topic, RELIABLE_QOS)
+        self.shield_pub = self.create_publisher(ShieldStatus, p.shield_topic, RELIABLE_QOS)
         self.create_subscription(PolicyStateMsg, p.state_topic, self._on_state, RELIABLE_QOS)
         self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog)
 
@@ -145,12 +158,15 @@ class PolicyNode(Node):
             return
         with torch.inference_mode():
             out = self.policy(collate_states([state]))
-            probs = out.probs[0].cpu().numpy()
-            sel = int(np.argmax(out.logits[0].cpu().numpy()))
-            chunk = out.chunks[0, sel].cpu().numpy().astype(np.float64)
-        if not (np.all(np.isfinite(chunk)) and np.all(np.isfinite(probs))):
+            probs = out.probs[0].cpu().numpy().astype(np.float64)
+            modes = out.chunks[0].cpu().numpy().astype(np.float64)      # every candidate (K, H, 2)
+        sel = int(np.argmax(probs))
+        if not (np.all(np.isfinite(modes)) and np.all(np.isfinite(probs))):
             self._stop("nan", "model output contains NaN or inf")
             return
+        decision = self.shield.decide(probs, modes, state)
+        self._publish_shield(msg.header, decision)
+        chunk = decision.chunk
         v, omega = self.executor_.step(chunk, stamp=stamp)
         c = self.policy.config
         v = float(np.clip(v, 0.0, c.v_max))
@@ -166,8 +182,22 @@ class PolicyNode(Node):
         chunk_msg.v = chunk[:, 0].astype(np.float32).tolist()
         chunk_msg.omega = chunk[:, 1].astype(np.float32).tolist()
         chunk_msg.probabilities = probs.astype(np.float32).tolist()
-        chunk_msg.selected = sel
+        chunk_msg.selected = decision.mode if decision.mode >= 0 else sel
         self.chunk_pub.publish(chunk_msg)
+
+    def _publish_shield(self, header, d) -> None:
+        if d.intervened:
+            self.get_logger().info(f"shield {d.action}: mode {d.mode} (rank {d.rank}), predicted clearance "
+                                   f"{d.clearance:.2f} m{'; ' + d.reason if d.reason else ''}",
+                                   throttle_duration_sec=1.0)
+        s = ShieldStatus()
+        s.header = header
+        s.enabled = bool(self.shield.config.enabled)
+        s.intervened = bool(d.intervened)
+        s.action, s.mode, s.rank = d.action, int(d.mode), int(d.rank)
+        s.probability, s.clearance, s.scale = float(d.probability), float(d.clearance), float(d.scale)
+        s.reason = d.reason
+        self.shield_pub.publish(s)
 
     def _on_watchdog(self) -> None:
         if self.policy is None:

@@ -74,6 +74,7 @@ def test_an_unknown_parameter_refuses(module):
     ("tracker", "initialization_delay", "20", "initialization_delay"),
     ("fake_jackal", "cmd_timeout", "-1.0", "cmd_timeout"),
     ("state", "pose_timeout", "-0.5", "timeouts must be positive"),
+    ("policy", "shield.margin", "-1.0", "shield.margin: margin must be"),
 ])
 def test_a_value_its_config_rejects_refuses(module, param, value, reason):
     line = _refusal(_start(module, f"{param}:={value}"))

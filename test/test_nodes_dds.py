@@ -25,11 +25,13 @@ from ros_harness import NodeProcess, Probe, ROOT, unique_domain
 from geometry_msgs.msg import PoseStamped, TwistStamped  # noqa: E402
 from nav_msgs.msg import Odometry, Path as PathMsg  # noqa: E402
 
-from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, TrackedHuman, TrackedHumanArray  # noqa: E402
+from ratatouille_msgs.msg import (ActionChunk, PolicyState as PolicyStateMsg, ShieldStatus, TrackedHuman,  # noqa: E402
+                              TrackedHumanArray)
 from ratatouille.core.paths import straight_path  # noqa: E402
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy, save_policy  # noqa: E402
 from ratatouille.policy.checkpoint import policy_payload  # noqa: E402
-from ratatouille.core.state import StateConfig, build_state  # noqa: E402
+from ratatouille.core.shield import SafetyShield, ShieldConfig  # noqa: E402
+from ratatouille.core.state import StateConfig, build_state, collate_states  # noqa: E402
 from ratatouille.core.geometry import set_yaw  # noqa: E402
 from ratatouille.core.messages import (policy_state_from_msg, policy_state_to_msg, polyline_of_path,  # noqa: E402
                                        pose_of_odometry)
@@ -181,10 +183,13 @@ def test_state_node_state_equals_the_core_library(setups):
 
 
 # ---------------------------------------------------------------------------- policy node
-def _state_msg(probe: Probe, seed: int, age: float = 0.0) -> tuple[PolicyStateMsg, object]:
+def _state_msg(probe: Probe, seed: int, age: float = 0.0, human_x: float = 6.0,
+               human_y: float | None = None) -> tuple[PolicyStateMsg, object]:
+    """A state with one person walking at the robot, now ``human_x - 1.5`` m ahead of it."""
     rng = np.random.default_rng(seed)
     poses = np.column_stack([np.linspace(0, 1.5, 6), rng.normal(0, 0.05, 6), rng.normal(0, 0.05, 6)])
-    tracks = [np.column_stack([np.linspace(3, 2, 4), np.full(4, rng.uniform(-1, 1))])]
+    lateral = rng.uniform(-1, 1) if human_y is None else human_y
+    tracks = [np.column_stack([np.linspace(human_x + 1, human_x, 4), np.full(4, lateral)])]
     state, _ = build_state(poses, tracks, straight_path(10.0), rng.uniform([0, -1], [1, 1], (5, 2)))
     msg = PolicyStateMsg()
     stamp = probe.node.get_clock().now().nanoseconds * 1e-9 - age
@@ -192,6 +197,14 @@ def _state_msg(probe: Probe, seed: int, age: float = 0.0) -> tuple[PolicyStateMs
     msg.header.frame_id = "base_link"
     policy_state_to_msg(state, msg)
     return msg, state
+
+
+def _shielded(policy, state):
+    """The core library's decision for ``state``: the model's modes through the safety shield."""
+    with torch.no_grad():
+        out = policy(collate_states([state]))
+    return SafetyShield(ShieldConfig(), policy.config.state.dt).decide(
+        out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64), state)
 
 
 def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
@@ -220,6 +233,8 @@ def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
             assert time.monotonic() < end and proc.alive(), proc.log()[-3000:]
             msg, state = _state_msg(probe, k)
         want = policy.predict_action_chunk(state)
+        # The person is far: the shield keeps the most probable mode, the plain policy's chunk.
+        assert _shielded(policy, state).action == "kept"
         ch = [c for c in chunks if c.header.stamp in stamps][-1]
         np.testing.assert_allclose(np.column_stack([ch.v, ch.omega]), want, atol=1e-5)
         assert abs(sum(ch.probabilities) - 1.0) < 1e-4 and len(ch.probabilities) == 27
@@ -251,6 +266,37 @@ def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
     assert proc.alive()
     log = proc.log()
     assert "state is stale" in log and "malformed state" in log and "stopping the robot" in log
+
+
+def test_policy_node_shield_acts_on_a_person_walking_into_the_robot(setups):
+    """A person 0.7 m ahead walking at the robot: the node does what the core shield decides, says so."""
+    proc, probe = setups["procs"]["policy"], setups["probes"]["policy"]
+    pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
+    shield = probe.listen(ShieldStatus, "/ratatouille/policy/shield", RELIABLE_QOS)
+    _wait_matched(probe, [pub], proc)
+    policy = load_policy(setups["good"])
+    seen = 0
+    for k in range(3):
+        msg, state = _state_msg(probe, 20 + k, human_x=2.2, human_y=0.0)
+        want = _shielded(policy, state)
+        assert want.intervened                      # the test's premise: the shield has to act
+        end = time.monotonic() + START_TIMEOUT
+        while not any(s.header.stamp == msg.header.stamp for s in shield):
+            pub.publish(msg)
+            probe.spin_until(lambda: any(s.header.stamp == msg.header.stamp for s in shield), 0.4)
+            assert time.monotonic() < end and proc.alive(), proc.log()[-3000:]
+            if not any(s.header.stamp == msg.header.stamp for s in shield):
+                msg, state = _state_msg(probe, 20 + k, human_x=2.2, human_y=0.0)
+                want = _shielded(policy, state)
+        probe.spin_until(lambda: any(c.header.stamp == msg.header.stamp for c in chunks), 2.0)
+        s = [s for s in shield if s.header.stamp == msg.header.stamp][-1]
+        assert s.enabled and s.intervened and s.action == want.action and s.mode == want.mode
+        assert s.rank == want.rank and abs(s.clearance - want.clearance) < 1e-4
+        ch = [c for c in chunks if c.header.stamp == msg.header.stamp][-1]
+        np.testing.assert_allclose(np.column_stack([ch.v, ch.omega]), want.chunk, atol=1e-5)
+        seen += 1
+    assert seen == 3 and "shield " in proc.log()
 
 
 def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(setups):

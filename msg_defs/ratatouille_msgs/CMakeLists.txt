@@ -25,6 +25,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PolicyState.msg"
   "msg/ActionChunk.msg"
   "msg/MuxStatus.msg"
+  "msg/ShieldStatus.msg"
   DEPENDENCIES std_msgs geometry_msgs builtin_interfaces
 )
 

@@ -29,6 +29,7 @@ MPC_COMMAND = "/vtr/command"
 STATE = "/ratatouille/state"
 POLICY_COMMAND = "/ratatouille/policy/cmd_vel"
 POLICY_CHUNK = "/ratatouille/policy/action_chunk"
+POLICY_SHIELD = "/ratatouille/policy/shield"
 # Override mux and platform.
 JOY = "joy"
 ESTOP = "/ratatouille/estop"
