@@ -24,6 +24,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from run_study import RESULTS, ROOT, load_study  # noqa: E402
 from ship import GOALS, best_run, ratatouille_runs  # noqa: E402
 
+from ratatouille.sim.metrics import (  # noqa: E402
+    bootstrap_intervals, mean_of_runs_intervals, paired_difference, results_from_records)
+
 DOC = ROOT / "docs" / "results.md"
 FIG = ROOT / "docs" / "figures"
 METRICS = [("success_rate", "SR", "{:.3f}"), ("collisions_per_meter", "CPM", "{:.4f}"),
@@ -48,6 +51,61 @@ def mean_sd(values: list[float]) -> tuple[float, float]:
     return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
 
 
+CI_HEAD = "95% CIs (" + "; ".join(m[1].split(" (")[0] for m in METRICS) + ")"
+
+
+def episodes_of(r: dict | None):
+    """(EpisodeResults, expert reference or None) of a result file's per-episode records, or None
+    when it holds none (then every interval shows as "-": nothing is invented)."""
+    recs = (r or {}).get("episodes")
+    if not isinstance(recs, list) or not recs or not isinstance(recs[0], dict):
+        return None
+    return results_from_records(recs)
+
+
+def fmt_ci(ci: dict | None) -> str:
+    """The bootstrap intervals of METRICS, "[lo, hi]; ..." ("-" for each one undefined), or "-"."""
+    if ci is None:
+        return "-"
+    cells = []
+    for key, _, f in METRICS:
+        iv = ci.get(key) or {}
+        cells.append("-" if iv.get("low") is None else f"[{fmt(iv['low'], f)}, {fmt(iv['high'], f)}]")
+    return "; ".join(cells)
+
+
+def run_ci(r: dict | None) -> str:
+    ep = episodes_of(r)
+    return "-" if ep is None else fmt_ci(bootstrap_intervals(*ep))
+
+
+def seeds_ci(rs: list[dict]) -> str:
+    """The episode-bootstrap interval of the mean over seeds (all runs on the same episodes)."""
+    eps = [episodes_of(r) for r in rs]
+    if not eps or any(e is None for e in eps):
+        return "-"
+    try:
+        return fmt_ci(mean_of_runs_intervals(eps))
+    except ValueError:  # not the same episodes
+        return "-"
+
+
+def diff_ci(a: dict, b: dict, key: str, f: str) -> str:
+    """B - A [paired 95% CI] of ``key`` on the same episodes; "-" without per-episode records."""
+    ea, eb = episodes_of(a), episodes_of(b)
+    if ea is None or eb is None:
+        return "-"
+    try:
+        d = paired_difference(ea[0], eb[0], ea[1], eb[1])[key]
+    except ValueError:  # not the same episodes
+        return "-"
+    if d["diff"] is None:
+        return "-"
+    sign = "+" if d["diff"] >= 0 else ""
+    iv = "" if d["low"] is None else f" [{fmt(d['low'], f)}, {fmt(d['high'], f)}]"
+    return f"{sign}{fmt(d['diff'], f)}{iv}"
+
+
 def runs_of(results: dict, preset: str, data: str, schedule: str | None = None) -> list[dict]:
     """Finished runs of ``preset`` on ``data``; ``schedule`` None means the study's default schedule."""
     return [r for r in results.values() if "run" in r and r["run"]["preset"] == preset and r["run"]["data"] == data
@@ -55,31 +113,32 @@ def runs_of(results: dict, preset: str, data: str, schedule: str | None = None) 
 
 
 def seed_table(results: dict, rows: list[tuple[str, str, str]]) -> str:
-    head = "| model | data | seeds | " + " | ".join(m[1] for m in METRICS) + " |"
-    lines = [head, "|" + "---|" * (3 + len(METRICS))]
+    head = "| model | data | seeds | " + " | ".join(m[1] for m in METRICS) + f" | {CI_HEAD}, seed mean |"
+    lines = [head, "|" + "---|" * (4 + len(METRICS))]
     for label, preset, data in rows:
         rs = runs_of(results, preset, data)
         cells = []
         for key, _, f in METRICS:
             m, sd = mean_sd([r["overall"][key] for r in rs if r["overall"].get(key) == r["overall"].get(key)])
             cells.append("pending" if not rs else (fmt(m, f) + (f" ± {fmt(sd, f)}" if len(rs) > 1 else "")))
-        lines.append(f"| {label} | {data} | {len(rs)} | " + " | ".join(cells) + " |")
+        lines.append(f"| {label} | {data} | {len(rs)} | " + " | ".join(cells) + f" | {seeds_ci(rs) if rs else ''} |")
     return "\n".join(lines)
 
 
 def run_table(results: dict, names: list[str]) -> str:
-    lines = ["| run | preset | data | seed | " + " | ".join(m[1] for m in METRICS) + " | outcomes | train (s) |",
-             "|" + "---|" * (6 + len(METRICS))]
+    lines = ["| run | preset | data | seed | " + " | ".join(m[1] for m in METRICS)
+             + f" | {CI_HEAD} | outcomes | train (s) |",
+             "|" + "---|" * (7 + len(METRICS))]
     for name in names:
         r = results.get(name)
         if r is None:
-            lines.append(f"| {name} | | | | " + " | ".join("pending" for _ in METRICS) + " | | |")
+            lines.append(f"| {name} | | | | " + " | ".join("pending" for _ in METRICS) + " | | | |")
             continue
         o, run = r["overall"], r["run"]
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(r["outcomes"].items(), key=lambda kv: -kv[1]))
         lines.append(f"| {name} | {run['preset']} | {run['data']} | {run['seed']} | "
                      + " | ".join(fmt(o.get(k), f) for k, _, f in METRICS)
-                     + f" | {outcomes} | {r['train'].get('elapsed_s', float('nan')):.0f} |")
+                     + f" | {run_ci(r)} | {outcomes} | {r['train'].get('elapsed_s', float('nan')):.0f} |")
     return "\n".join(lines)
 
 
@@ -119,20 +178,22 @@ def goal_table(results: dict) -> str:
 
 def seed_pair_table(results: dict) -> str:
     """Ratatouille against Base seed by seed: the issue asks for Ratatouille ahead on all 3."""
-    lines = ["| seed | SR Base | SR Ratatouille | ahead on SR | norm. Base | norm. Ratatouille | ahead on norm. |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| seed | SR Base | SR Ratatouille | ahead on SR | norm. Base | norm. Ratatouille | ahead on norm. "
+             "| SR R - B [paired 95% CI] | norm. R - B [paired 95% CI] |",
+             "|---|---|---|---|---|---|---|---|---|"]
     ahead = []
     for seed in range(3):
         b, r = results.get(f"base_s{seed}"), results.get(f"ratatouille_s{seed}")
         if b is None or r is None:
-            lines.append(f"| {seed} | pending | | | | | |")
+            lines.append(f"| {seed} | pending | | | | | | | |")
             continue
         bo, ro = b["overall"], r["overall"]
         sr_ahead = ro["success_rate"] > bo["success_rate"]
         nr_ahead = ro["normalized_reward"] > bo["normalized_reward"]
         ahead.append(sr_ahead and nr_ahead)
         lines.append(f"| {seed} | {bo['success_rate']:.3f} | {ro['success_rate']:.3f} | {'yes' if sr_ahead else 'no'} | "
-                     f"{bo['normalized_reward']:.3f} | {ro['normalized_reward']:.3f} | {'yes' if nr_ahead else 'no'} |")
+                     f"{bo['normalized_reward']:.3f} | {ro['normalized_reward']:.3f} | {'yes' if nr_ahead else 'no'} | "
+                     f"{diff_ci(b, r, 'success_rate', '{:.3f}')} | {diff_ci(b, r, 'normalized_reward', '{:.3f}')} |")
     lines.append(f"\nRatatouille ahead of Base on both in {sum(ahead)} of {len(ahead)} seed pairs "
                  f"(goal: all 3).")
     return "\n".join(lines)
@@ -277,6 +338,8 @@ def main(argv: list[str] | None = None) -> int:
                                                  "; the rest show as pending and fill in when the study resumes.") + "\n",
         "## Data\n", "\n".join(data_rows), "",
         "## Base vs Ratatouille\n",
+        "95% CIs: percentile bootstrap over the evaluation episodes (2,000 resamples, seed 0; `docs/simulator.md`,",
+        "\"Intervals and paired comparison\"); \"-\" where a result file holds no per-episode records.\n",
         seed_table(results, [("Base", "base", "large"), ("Ratatouille", "ratatouille", "large"),
                              ("Base", "base", "small"), ("Ratatouille", "ratatouille", "small")]), "",
         "### Seed by seed\n", seed_pair_table(results), "",

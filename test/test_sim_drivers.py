@@ -1,9 +1,16 @@
-"""Drivers: the MPC tracker on the three paths, the mix's takeover, the expert's success rate (slow)."""
+"""Drivers: the MPC tracker on the three paths, the mix's takeover, the expert's success rate (slow),
+and a policy's chunks executed as the policy node executes them (ChunkExecutor, clipping)."""
+
+import pickle
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import torch
 
-from ratatouille.sim.drivers import ExpertDriver, MixDriver, MPCDriver
+from ratatouille.core.chunk_execution import ChunkExecutionConfig, ChunkExecutor
+from ratatouille.core.state import StateConfig
+from ratatouille.sim.drivers import ExpertDriver, MixDriver, MPCDriver, PolicyDriver, PolicySpec, make_driver
 from ratatouille.sim.evaluate import run_episodes, run_parallel
 from ratatouille.sim.metrics import summarize
 from ratatouille.sim.scenarios import Scenario, episodes, load_scenarios
@@ -46,3 +53,106 @@ def test_expert_meets_the_quality_bar_on_suite27():
     s = summarize(res)
     assert s["success_rate"] >= 0.95
     assert s["collisions_per_meter"] <= 0.005
+
+
+class WavyPolicy:
+    """A stub with the policy API: a different chunk for every call and every batch row.
+
+    Its speeds go above ``v_max`` (0.8) and its turn rates beyond ``omega_max`` (0.7), so
+    clipping to the checkpoint's limits matters.
+    """
+
+    def __init__(self, horizon=3):
+        self.config = SimpleNamespace(state=StateConfig(), v_max=0.8, omega_max=0.7, horizon=horizon)
+        self.calls = 0
+
+    def predict_action_chunk(self, batch):
+        b, h = batch.batch_size, self.config.horizon
+        k = self.calls + np.arange(b)[:, None] * 0.37 + np.arange(h)[None, :] * 0.5
+        self.calls += 1
+        chunk = np.stack([0.5 + 0.45 * np.sin(k), 0.9 * np.cos(1.3 * k)], axis=-1)
+        return torch.tensor(chunk, dtype=torch.float32)
+
+
+def _by_hand(chunks, execution, v_max=0.8, omega_max=0.7):
+    ex = ChunkExecutor(execution)
+    out = []
+    for c in chunks:
+        a = ex.step(c)
+        out.append([np.clip(a[0], 0.0, v_max), np.clip(a[1], -omega_max, omega_max)])
+    return np.array(out)
+
+
+SC = Scenario("line", PATHS[0], regular=2, seeds=[5, 6])
+
+
+@pytest.mark.parametrize("execution", [ChunkExecutionConfig(), ChunkExecutionConfig(mode="ensemble", ensemble_m=0.3),
+                                       ChunkExecutionConfig(mode="ensemble", ensemble_m=0.0)])
+def test_policy_execution_equals_chunk_executor_by_hand(execution):
+    items = [(SC, 5), (SC, 6)]
+    res, logs = run_episodes(PolicySpec(WavyPolicy(), execution), items, keep_logs={0, 1})
+    for i in (0, 1):
+        lg = logs[i]["log"]
+        chunks = np.array(lg.chunks)
+        assert len(chunks) == res[i].steps and chunks.shape[1:] == (3, 2)
+        np.testing.assert_array_equal(np.array(lg.actions), _by_hand(chunks, execution))
+        if execution.mode == "receding":  # receding = the chunk's first action (then the limits)
+            np.testing.assert_array_equal(np.array(lg.actions),
+                                          np.clip(chunks[:, 0], [0.0, -0.7], [0.8, 0.7]))
+    if execution.mode == "ensemble":
+        assert not np.array_equal(np.array(logs[0]["log"].actions),
+                                  _by_hand(np.array(logs[0]["log"].chunks), ChunkExecutionConfig()))
+
+
+def test_policy_executors_are_per_world_and_fresh_per_episode():
+    ens = ChunkExecutionConfig(mode="ensemble", ensemble_m=0.1)
+    drv = make_driver(PolicySpec(WavyPolicy(), ens))
+    assert isinstance(drv, PolicyDriver) and drv.execution.mode == "ensemble"
+    one, _ = run_episodes(PolicySpec(WavyPolicy(), ens), [(SC, 5)], keep_logs={0})
+    again, _ = run_episodes(drv, [(SC, 5)])   # a second episode on the same driver starts afresh
+    assert one[0].to_dict() == again[0].to_dict()
+
+
+class ConstantChunk:
+    """A stub whose chunk depends on nothing (picklable, the same in every worker)."""
+
+    config = SimpleNamespace(state=StateConfig(), v_max=1.0, omega_max=1.0)
+
+    def predict_action_chunk(self, batch):
+        return torch.tensor([[0.6, 0.1], [0.3, -0.2], [0.9, 0.0]]).expand(batch.batch_size, 3, 2).clone()
+
+
+def test_policy_spec_pickles_and_workers_agree():
+    spec = PolicySpec(ConstantChunk(), ChunkExecutionConfig(mode="ensemble", ensemble_m=0.2))
+    assert pickle.loads(pickle.dumps(spec)).execution == spec.execution
+    items = [(SC, 5), (SC, 6), (SC, 7)]
+    one, _ = run_parallel(spec, items, workers=1)
+    two, _ = run_parallel(spec, items, workers=2)
+    assert [r.to_dict() for r in one] == [r.to_dict() for r in two]
+
+
+def test_non_finite_chunk_stops_and_resets_the_executor():
+    class Flaky(WavyPolicy):
+        def predict_action_chunk(self, batch):
+            out = super().predict_action_chunk(batch)
+            if self.calls % 4 == 2:
+                out[:, 2, 0] = float("nan")   # only a later step is bad: the node still stops
+            return out
+
+    ens = ChunkExecutionConfig(mode="ensemble", ensemble_m=0.0)
+    res, logs = run_episodes(PolicySpec(Flaky(), ens), [(SC, 5)], keep_logs={0})
+    lg = logs[0]["log"]
+    chunks, actions = np.array(lg.chunks), np.array(lg.actions)
+    bad = ~np.all(np.isfinite(chunks), axis=(1, 2))
+    assert bad.any() and res[0].invalid_actions == int(bad.sum())
+    np.testing.assert_array_equal(actions[bad], 0.0)
+    # By hand: reset at every bad chunk.
+    ex, want = ChunkExecutor(ens), []
+    for c, b in zip(chunks, bad):
+        if b:
+            ex.reset()
+            want.append([0.0, 0.0])
+        else:
+            a = ex.step(c)
+            want.append([np.clip(a[0], 0, 0.8), np.clip(a[1], -0.7, 0.7)])
+    np.testing.assert_array_equal(actions, np.array(want))

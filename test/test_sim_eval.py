@@ -117,3 +117,51 @@ def test_closed_loop_score_keys(small):
     for k in ("success_rate", "collisions_per_meter", "navigation_time", "reward", "normalized_reward"):
         assert k in m
     assert m["episodes"] == 3 and np.isfinite(m["normalized_reward"])
+
+
+def test_eval_cli_reports_intervals(small, tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path / "cache"))
+    ref = {f"{sc.name}|{s}": 10.0 for sc in load_scenarios(small) for s in sc.seeds}
+    monkeypatch.setattr("ratatouille.sim.evaluate.expert_reference", lambda *a, **k: ref)
+    out = tmp_path / "m.json"
+    assert main(["eval", "--driver", "mpc", "--scenarios", str(small), "--json", str(out), "--no-progress"]) == 0
+    text = capsys.readouterr().out
+    assert "bootstrap interval" in text and "[" in text.splitlines()[-2]
+    doc = json.loads(out.read_text())
+    assert doc["ci_method"] == {"kind": "percentile bootstrap over episodes", "level": 0.95, "resamples": 2000,
+                                "seed": 0}
+    for k in ("success_rate", "collisions_per_meter", "navigation_time", "reward", "normalized_reward"):
+        assert doc["ci"][k]["mean"] == doc[k]
+        assert set(doc["ci"][k]) == {"mean", "low", "high"}
+        assert "ci" in doc["per_group"]["straight"] and doc["per_scenario"]["line"]["ci"][k]["mean"] == \
+            doc["per_scenario"]["line"][k]
+    assert all(e["expert_reward"] == 10.0 for e in doc["episodes"])
+    assert "execution" not in doc  # drivers have no chunk execution
+
+
+def test_eval_cli_execution_modes(small, tmp_path, capsys):
+    from ratatouille.policy import PolicyConfig, RatatouillePolicy, save_policy
+
+    ckpt = save_policy(tmp_path / "p.pt", RatatouillePolicy(PolicyConfig(), generator=torch.Generator().manual_seed(0)))
+    docs = {}
+    for mode in ("receding", "ensemble"):
+        out = tmp_path / f"{mode}.json"
+        extra = ["--ensemble-m", "0.0"] if mode == "ensemble" else []
+        # (a learned policy's last bits depend on its batch, so the receding run uses one worker like
+        # the by-hand run below; the ensemble run goes through the worker pool: the spec pickles)
+        workers = "1" if mode == "receding" else "2"
+        assert main(["eval", "--checkpoint", str(ckpt), "--scenarios", str(small), "--no-reference", "--json",
+                     str(out), "--execution", mode, *extra, "--no-progress", "--workers", workers]) == 0
+        docs[mode] = json.loads(out.read_text())
+    assert docs["receding"]["execution"] == {"mode": "receding", "ensemble_m": 0.1}
+    assert docs["ensemble"]["execution"] == {"mode": "ensemble", "ensemble_m": 0.0}
+    # Receding through the executor is the plain first action of each chunk.
+    items = [(sc, s) for sc in load_scenarios(small) for s in sc.seeds]
+    plain, _ = run_episodes(str(ckpt), items)
+    assert [r.to_dict() for r in plain] == [{k: v for k, v in e.items() if k != "expert_reward"}
+                                            for e in docs["receding"]["episodes"]]
+    capsys.readouterr()
+    assert main(["eval", "--driver", "mpc", "--scenarios", str(small), "--execution", "ensemble"]) == 2
+    assert "--checkpoint runs only" in capsys.readouterr().err
+    assert main(["eval", "--checkpoint", str(ckpt), "--scenarios", str(small), "--execution", "ensemble",
+                 "--ensemble-m", "-1", "--no-reference"]) == 2

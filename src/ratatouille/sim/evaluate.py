@@ -51,6 +51,7 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
     driver = make_driver(driver_spec)
     worlds = [World(sc, seed) for sc, seed in items]
     invalid = [0] * len(worlds)
+    info: list[dict] = [{} for _ in worlds]
     for w in worlds:
         driver.start(w)
     active = list(range(len(worlds)))
@@ -68,13 +69,14 @@ def run_episodes(driver_spec, items: list[tuple[Scenario, int]], keep_logs: set[
             if i in keep_logs:
                 w.log.chunks.append(None if d.chunk is None else d.chunk.copy())
             if step.done:
+                info[i] = driver.episode_info(w)
                 driver.finish(w)
                 if progress:
                     progress(1)
             else:
                 still.append(i)
         active = still
-    results = [result_from_world(w, invalid[i]) for i, w in enumerate(worlds)]
+    results = [result_from_world(w, invalid[i], info[i].get("shield")) for i, w in enumerate(worlds)]
     logs = {i: {"log": worlds[i].log, "path": worlds[i].path.points, "scenario": worlds[i].scenario.name,
                 "seed": worlds[i].seed, "outcome": worlds[i].outcome,
                 "robot_radius": worlds[i].cfg.robot_radius, "human_radius": worlds[i].cfg.human_radius,

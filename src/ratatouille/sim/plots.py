@@ -14,15 +14,34 @@ from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
 from .rollout import rollout  # noqa: E402
 
 
+def success_error(per_scenario: dict) -> np.ndarray | None:
+    """The (2, n) distances below and above each success rate to its interval's ends.
+
+    From each summary's ``ci`` entry (:func:`~ratatouille.sim.metrics.bootstrap_intervals`);
+    None when any summary has no interval (then no error bars are drawn).
+    """
+    err = []
+    for m in per_scenario.values():
+        iv = (m.get("ci") or {}).get("success_rate") or {}
+        if iv.get("low") is None or iv.get("high") is None:
+            return None
+        sr = m["success_rate"]
+        err.append((max(sr - iv["low"], 0.0), max(iv["high"] - sr, 0.0)))
+    return np.array(err, dtype=float).T if err else None
+
+
 def success_bars(per_scenario: dict, out: str | Path, title: str = "") -> Path:
-    """Bar chart of the success rate per scenario."""
+    """Bar chart of the success rate per scenario, with its bootstrap interval as error bars
+    where the summaries carry one (``ci``, as ``ratatouille eval`` adds)."""
     names = list(per_scenario)
     sr = [per_scenario[n]["success_rate"] for n in names]
+    yerr = success_error(per_scenario)
     fig, ax = plt.subplots(figsize=(max(6, 0.35 * len(names)), 4))
-    ax.bar(range(len(names)), sr, color="tab:green")
+    ax.bar(range(len(names)), sr, color="tab:green", yerr=yerr, capsize=2 if yerr is not None else 0,
+           error_kw={"elinewidth": 0.8, "ecolor": "k"})
     ax.set_xticks(range(len(names)), names, rotation=75, fontsize=7)
     ax.set_ylim(0, 1.05)
-    ax.set_ylabel("success rate")
+    ax.set_ylabel("success rate" if yerr is None else "success rate (95% bootstrap CI)")
     ax.set_title(title)
     fig.tight_layout()
     out = Path(out)
