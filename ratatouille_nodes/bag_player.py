@@ -7,8 +7,11 @@ then, paced at ``real_time_factor``, for each step publishes ``/clock``, waits `
 seconds so the nodes (all on ``use_sim_time``) take the new time first, and publishes the
 messages of that time in bag order, again ``settle_s`` apart where the topic changes (a node
 serves its ready subscriptions in its own order). Messages go out as the recorded CDR bytes, so stamps and payloads are
-bit-identical to the session's; QoS per topic as the recorder's table
-(:mod:`ratatouille.core.topics`). It exits 0 after ``tail_s`` of clock past the last message
+bit-identical to the session's. QoS per topic as ``ros2 bag play`` chooses it from the offers
+the bag recorded (:func:`ratatouille.bags.qos.playback_qos`: a latched topic is played transient
+local), and for a bag without offers as the recorder's table (:mod:`ratatouille.core.topics`).
+A ``topics`` entry ``BAG_TOPIC:=TOPIC`` plays a bag topic under another name (a robot bag's
+``/j100_0000/joy`` as the stack's ``joy``). It exits 0 after ``tail_s`` of clock past the last message
 (``ends_stack`` in a stack file), 1 when the bag cannot be played (a line ``bag_player: ...`` on
 stderr) or the stack never appears, 2 when it refuses its parameters (an empty ``bag`` among them),
 130 on Ctrl-C. The bag is read once the parameters are accepted, before waiting for the stack.
@@ -27,12 +30,16 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
-from ratatouille.bags.extract import BagError
-from ratatouille.bags.replay import play_schedule, read_messages
-from ratatouille.core.messages import split_seconds
-from ratatouille.core.topics import CLOCK, MUX_INPUTS, topic_spec
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from .common import QOS_BY_NAME, declare_config, run_node
+from ratatouille.bags.extract import BagError
+from ratatouille.bags.names import absolute
+from ratatouille.bags.qos import playback_qos
+from ratatouille.bags.replay import bag_offers, play_schedule, read_messages
+from ratatouille.core.messages import split_seconds
+from ratatouille.core.topics import BY_NAME, CLOCK, MUX_INPUTS
+
+from .common import QOS_BY_NAME, RELIABLE_QOS, declare_config, run_node
 from .recorder import message_class
 
 #: Values of ``timing`` (:func:`ratatouille.bags.replay.play_time`).
@@ -48,8 +55,10 @@ class BagPlayerParams:
     bag : str
         Bag directory (required).
     topics : tuple of str
-        Input topics to play (types and QoS from the bag and :mod:`ratatouille.core.topics`);
-        default: the override mux's inputs, :data:`~ratatouille.core.topics.MUX_INPUTS`.
+        Input topics to play, each ``NAME`` (matched with or without a leading slash) or
+        ``BAG_TOPIC:=TOPIC`` (played as ``TOPIC``); types from the bag, QoS from its recorded
+        offers (else :mod:`ratatouille.core.topics`); default: the override mux's inputs,
+        :data:`~ratatouille.core.topics.MUX_INPUTS`.
     timing : str
         ``stamp``: stamped messages at their header stamp (<= receipt); ``receipt``: as
         ``ros2 bag play``.
@@ -103,6 +112,18 @@ class BagPlayerParams:
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value}")
         self.wanted()           # raises on a malformed wait_for entry
+        self.played()           # raises on a malformed topics entry
+
+    def played(self) -> dict[str, str]:
+        """``topics`` as {bag topic: the name it is played as}."""
+        out = {}
+        for item in self.topics:
+            if item:
+                src, sep, dst = item.partition(":=")
+                if sep and not (src and dst):
+                    raise ValueError(f"topics entry {item!r} is not NAME or BAG_TOPIC:=TOPIC")
+                out[src] = dst if sep else src
+        return out
 
     def wanted(self) -> list[tuple[str, int]]:
         """``wait_for`` as (topic, subscriber count) pairs."""
@@ -133,14 +154,27 @@ class BagPlayer(Node):
         self.steps = []
         self.count = 0
 
+    def _qos(self, bag_topic: str, topic: str, offers: dict) -> QoSProfile:
+        """``ros2 bag play``'s choice from the recorded offers; without any, the topic table's."""
+        recorded = next((v for k, v in offers.items() if absolute(k) == absolute(bag_topic)), [])
+        q = playback_qos(recorded)
+        if q is None:
+            spec = BY_NAME.get(topic) or BY_NAME.get(topic.lstrip("/"))
+            return QOS_BY_NAME[spec.qos] if spec else RELIABLE_QOS
+        return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=q.depth,
+                          reliability=(ReliabilityPolicy.BEST_EFFORT if q.reliability == "best_effort"
+                                       else ReliabilityPolicy.RELIABLE),
+                          durability=(DurabilityPolicy.TRANSIENT_LOCAL if q.latched else DurabilityPolicy.VOLATILE))
+
     def load(self) -> None:
         """Read the bag and plan the clock; BagError when it cannot be read or has nothing to play."""
         p = self.p
-        names = [t for t in p.topics if t]
+        played = p.played()
+        names = list(played.values())
         # (filtered again: the reader reads every topic when none of these is in the bag)
-        messages = [m for m in read_messages(p.bag, names) if m.topic in names]
+        messages = [m for m in read_messages(p.bag, played) if m.topic in names]
         if not messages:
-            raise BagError(f"{p.bag}: no messages on any of the input topics {names}")
+            raise BagError(f"{p.bag}: no messages on any of the input topics {list(played)}")
         t0 = messages[0].time
         start = t0 + p.start_s
         end = start + p.duration_s if p.duration_s > 0 else None
@@ -153,10 +187,12 @@ class BagPlayer(Node):
         while k * p.clock_step <= p.tail_s + 1e-9:
             self.steps.append(type(self.steps[0])(round(last + k * p.clock_step, 9)))
             k += 1
+        offers = bag_offers(p.bag)
+        source = {dst: src for src, dst in played.items()}
         for m in messages:
             if m.topic not in self.pubs:
-                spec = topic_spec(m.topic, m.msgtype)
-                self.pubs[m.topic] = self.create_publisher(message_class(m.msgtype), m.topic, QOS_BY_NAME[spec.qos])
+                self.pubs[m.topic] = self.create_publisher(message_class(m.msgtype), m.topic,
+                                                           self._qos(source[m.topic], m.topic, offers))
         self.count = sum(len(s.messages) for s in self.steps)
         self.get_logger().info(
             f"{p.bag}: {self.count} messages on {sorted(self.pubs)} from {self.steps[0].time:.2f} to "

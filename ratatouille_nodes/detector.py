@@ -5,8 +5,14 @@ SensorDataQoS, destaggered, as ouster-ros publishes them) and `/ouster/metadata`
 JSON, reliable + transient local). The two images of one scan carry the same stamp; they are
 paired by stamp (within `pair_tolerance`), run through
 :class:`ratatouille.perception.detector.PersonDetector` and published as
-ratatouille_msgs/PersonDetectionArray on `/ratatouille/detections` (the images' frame, `os_sensor`;
-the images' stamp). Every frame is answered, an empty array included.
+ratatouille_msgs/PersonDetectionArray on `/ratatouille/detections` (the images' stamp). Every frame
+is answered, an empty array included.
+
+Frames: the positions are computed in the sensor frame (``os_sensor``: the metadata's
+``lidar_to_sensor_transform`` applied) and labelled `frame_id` (default ``os_sensor``), whatever
+frame the images carry (ouster-ros stamps them ``os_lidar``, 180 degrees about z from
+``os_sensor``). With `frame_id` equal to `lidar_frame_id` (``os_lidar``) the positions are
+transformed into the lidar frame instead, so the label always names the frame they are in.
 
 Bad input never crashes the node and never produces output: a wrong encoding or size, images
 before any metadata, unparsable metadata, or an image whose partner never arrives (older than
@@ -59,7 +65,9 @@ class DetectorParams:
         The node shares the CPU with the stack.
     reflec_topic, range_topic, metadata_topic, detections_topic : str
     frame_id : str
-        Frame of the detections; "" = the images' frame (os_sensor).
+        Frame of the detections (their label); positions are in the sensor frame, ``os_sensor``.
+    lidar_frame_id : str
+        The lidar frame's name: a `frame_id` equal to it gets the positions in the lidar frame.
     pair_tolerance : float
         s: the reflectivity and range images of one scan share a stamp (to within this).
     pair_window : float
@@ -78,7 +86,8 @@ class DetectorParams:
     range_topic: str = topics.RANGE_IMAGE
     metadata_topic: str = topics.OUSTER_METADATA
     detections_topic: str = topics.DETECTIONS
-    frame_id: str = ""
+    frame_id: str = "os_sensor"
+    lidar_frame_id: str = "os_lidar"
     pair_tolerance: float = 0.001
     pair_window: float = 0.3
     error_period: float = 2.0
@@ -86,6 +95,8 @@ class DetectorParams:
     def __post_init__(self) -> None:
         if not self.checkpoint:
             raise ValueError("checkpoint is empty: give the detector's .pth file")
+        if not self.frame_id:
+            raise ValueError("frame_id is empty: name the frame of the detections (os_sensor: where they are computed)")
         if not 0.0 <= self.score_threshold <= 1.0:
             raise ValueError(f"score_threshold must be in [0, 1], got {self.score_threshold}")
         if not 0.0 < self.nms_iou <= 1.0:
@@ -222,8 +233,11 @@ class DetectorNode(Node):
             return
         out = PersonDetectionArray()
         out.header.stamp = header.stamp
-        out.header.frame_id = self.p.frame_id or header.frame_id or "os_sensor"
-        for box, score, pos in zip(found.boxes, found.scores, found.positions):
+        out.header.frame_id = self.p.frame_id
+        positions = found.positions
+        if self.p.frame_id == self.p.lidar_frame_id and len(positions):
+            positions = self.detector.metadata.sensor_to_lidar(positions)   # computed in os_sensor
+        for box, score, pos in zip(found.boxes, found.scores, positions):
             if not np.all(np.isfinite(pos)):
                 continue            # a box with no range support cannot be placed
             d = PersonDetection(u_min=float(box[0]), v_min=float(box[1]), u_max=float(box[2]),

@@ -6,7 +6,11 @@ Subscribes
     ``joy`` (sensor_msgs/Joy, SENSOR_QOS so both reliable and best-effort joy drivers match),
     ``autonomous_topic`` (geometry_msgs/TwistStamped, or Twist with ``autonomous_stamped:
     false`` for VT&R3's unstamped ``/vtr/command``; RELIABLE_QOS),
-    ``/ratatouille/estop`` (std_msgs/Bool, true = locked; LATCHED_QOS).
+    ``/ratatouille/estop`` (std_msgs/Bool, true = locked) from publishers of any QoS: three
+    subscriptions (transient local, so a lock latched before the mux started is heard; volatile
+    reliable; volatile best effort) merged into one stream by
+    :class:`ratatouille.runtime.mux.EstopStream` (duplicates dropped, a stale release never
+    undoes a newer lock). ``estop_timeout > 0`` makes it a heartbeat (locks when silent).
 Publishes, every ``1 / rate_hz`` s of the node clock (``use_sim_time`` honoured)
     ``platform/cmd_vel`` (TwistStamped, frame ``base_link``; Twist with ``use_stamped: false``),
     ``/ratatouille/mux/status`` (ratatouille_msgs/MuxStatus with the same stamp and command).
@@ -20,13 +24,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from geometry_msgs.msg import Twist, TwistStamped
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Joy
 from std_msgs.msg import Bool
 
 from ratatouille.core import topics
 from ratatouille.core.messages import header_seconds, twist_values
-from ratatouille.runtime.mux import MuxConfig, OverrideMux
+from ratatouille.runtime.mux import EstopStream, MuxConfig, OverrideMux
 from ratatouille_msgs.msg import MuxStatus
 
 from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare_config, node_now, run_node
@@ -83,7 +89,15 @@ class OverrideMuxNode(Node):
         self.create_subscription(Joy, p.joy_topic, self._on_joy, SENSOR_QOS)
         auto_type = TwistStamped if p.autonomous_stamped else Twist
         self.create_subscription(auto_type, p.autonomous_topic, self._on_autonomous, RELIABLE_QOS)
-        self.create_subscription(Bool, p.estop_topic, self._on_estop, LATCHED_QOS)
+        # The e-stop from publishers of every kind (EstopStream): the transient-local
+        # subscription gets a lock latched before we joined, the volatile ones hear volatile
+        # publishers (reliably, and best-effort ones too). Each hears what it can match; the
+        # durability / reliability mismatches of the first two are expected, not warnings.
+        self.estop_stream = EstopStream()
+        quiet = SubscriptionEventCallbacks(incompatible_qos=lambda event: None)
+        for qos, events in ((LATCHED_QOS, quiet), (RELIABLE_QOS, quiet),
+                            (QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT), None)):
+            self.create_subscription(Bool, p.estop_topic, self._on_estop, qos, event_callbacks=events)
         self.create_timer(1.0 / p.rate_hz, self._on_timer)
         self._last_source = None
         self._last_estop = None
@@ -114,7 +128,10 @@ class OverrideMuxNode(Node):
             # rate_hz, so timeouts and the zero-when-stale rule do not depend on inputs.
             self._on_timer()
 
-    def _on_estop(self, msg: Bool) -> None:
+    def _on_estop(self, msg: Bool, info) -> None:
+        if not self.estop_stream.accept(bool(msg.data), info.get("source_timestamp", 0),
+                                        info.get("publication_sequence_number", 0)):
+            return                      # heard through another subscription already, or a stale release
         self.mux.estop(bool(msg.data), node_now(self))
         if bool(msg.data) != self._last_estop:
             # Logged on change only: an operator console may repeat the lock as a heartbeat.

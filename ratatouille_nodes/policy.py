@@ -9,8 +9,11 @@ a stop, when none does), turns it into this step's command with
 :class:`ratatouille.core.chunk_execution.ChunkExecutor` (receding horizon by default,
 `execution_mode: ensemble` for temporal ensembling) and publishes `/ratatouille/policy/cmd_vel`
 (TwistStamped, frame `base_link`), `/ratatouille/policy/action_chunk` (ActionChunk, the executed
-chunk, stamped with the state's stamp) and `/ratatouille/policy/shield` (ShieldStatus: the chosen
-mode, its probability rank, its predicted clearance, whether the shield intervened).
+chunk, stamped with the state's stamp), `/ratatouille/policy/shield` (ShieldStatus: the chosen
+mode, its probability rank, its predicted clearance, whether the shield intervened) and
+`/ratatouille/policy/candidates` (ActionChunk holding every mode the model predicted: `v`, `omega`
+of K x H row-major, the K probabilities, `selected` the executed mode or K when the shield stopped;
+what the markers node draws; `candidates_topic: ""` turns it off).
 
 Safety: a watchdog (`watchdog_rate_hz`) publishes a zero command whenever the latest good
 state is older than `state_timeout` (0.5 s, its header stamp against the node clock) or none
@@ -55,6 +58,7 @@ class PolicyNodeParams:
     cmd_topic: str = topics.POLICY_COMMAND
     chunk_topic: str = topics.POLICY_CHUNK
     shield_topic: str = topics.POLICY_SHIELD
+    candidates_topic: str = topics.POLICY_CANDIDATES
 
     def __post_init__(self) -> None:
         if self.execution_mode not in MODES:
@@ -108,6 +112,8 @@ class PolicyNode(Node):
         self.cmd_pub = self.create_publisher(TwistStamped, p.cmd_topic, RELIABLE_QOS)
         self.chunk_pub = self.create_publisher(ActionChunk, p.chunk_topic, RELIABLE_QOS)
         self.shield_pub = self.create_publisher(ShieldStatus, p.shield_topic, RELIABLE_QOS)
+        self.candidates_pub = (self.create_publisher(ActionChunk, p.candidates_topic, RELIABLE_QOS)
+                               if p.candidates_topic else None)
         self.create_subscription(PolicyStateMsg, p.state_topic, self._on_state, RELIABLE_QOS)
         self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog)
 
@@ -184,6 +190,15 @@ class PolicyNode(Node):
         chunk_msg.probabilities = probs.astype(np.float32).tolist()
         chunk_msg.selected = decision.mode if decision.mode >= 0 else sel
         self.chunk_pub.publish(chunk_msg)
+        if self.candidates_pub is not None:
+            cand = ActionChunk()
+            cand.header, cand.dt = msg.header, chunk_msg.dt
+            cand.v = modes[..., 0].astype(np.float32).ravel().tolist()          # K x H, row-major
+            cand.omega = modes[..., 1].astype(np.float32).ravel().tolist()
+            cand.probabilities = chunk_msg.probabilities
+            # the executed mode; K (none of them) when the shield stopped the robot
+            cand.selected = int(decision.mode) if decision.mode >= 0 else len(probs)
+            self.candidates_pub.publish(cand)
 
     def _publish_shield(self, header, d) -> None:
         if d.intervened:

@@ -10,6 +10,12 @@ node exits with code 1; the bag stays readable up to its last checkpoint. Ctrl-C
 bag cleanly. The bag is created once every parameter is accepted: a refused start (exit code 2)
 leaves none behind.
 
+As ``ros2 bag record``: topics are stored under their full names (resolved in the node's
+namespace: ``joy`` in ``/j100_0000`` is ``/j100_0000/joy``), and each topic's offered QoS
+profiles -- those its publishers offer, read from the ROS graph when its first message arrives
+(and, until then, at every flush) -- go into ``metadata.yaml`` and its MCAP channel, so that
+``ros2 bag play`` republishes the latched topics (taught path, e-stop) transient local.
+
 Parameters: :class:`RecorderParams` (``params/recorder.yaml`` holds what differs).
 """
 
@@ -25,8 +31,9 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
+from ratatouille.bags.qos import offer
 from ratatouille.bags.writer import BagWriteError, BagWriter
-from ratatouille.core.topics import IMAGE_TOPICS, TOPICS, topic_spec
+from ratatouille.core.topics import IMAGE_TOPICS, TOPICS, TopicSpec, topic_spec
 
 from .common import QOS_BY_NAME, ParameterError, declare_config, refuse, run_node
 
@@ -35,6 +42,17 @@ def message_class(msgtype: str):
     """The rclpy message class of ``pkg/msg/Name``."""
     pkg, _, name = msgtype.split("/")
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+def offered_qos(node: Node, topic: str) -> list:
+    """The QoS profiles the publishers of ``topic`` offer, as the graph reports them (rosbags ``Qos``)."""
+    out = []
+    for info in node.get_publishers_info_by_topic(topic):
+        q = info.qos_profile
+        out.append(offer(int(q.history), int(q.depth), int(q.reliability), int(q.durability),
+                         q.deadline.nanoseconds, q.lifespan.nanoseconds, int(q.liveliness),
+                         q.liveliness_lease_duration.nanoseconds, bool(q.avoid_ros_namespace_conventions)))
+    return out
 
 
 @dataclass(frozen=True)
@@ -110,6 +128,9 @@ class Recorder(Node):
         except ValueError as exc:
             raise ParameterError("image_topics", str(exc)) from exc
         self.specs = specs + images
+        # The bag's names: full, resolved in this node's namespace (and remappings), as rosbag2's.
+        self.full = {t.name: self.resolve_topic_name(t.name) for t in self.specs}
+        self.qos_pending = set(self.full.values())     # topics whose offers are not known yet
         try:
             self.classes = {t.name: message_class(t.msgtype) for t in self.specs}
         except (ImportError, AttributeError, ValueError) as exc:
@@ -126,7 +147,8 @@ class Recorder(Node):
         """Create the bag and subscribe (once the node's parameters are all accepted: a refused
         start leaves no bag behind)."""
         p = self.p
-        self.writer = BagWriter(self.bag, self.specs, split_size=int(p.split_size_mb * 1e6),
+        self.writer = BagWriter(self.bag, [TopicSpec(self.full[t.name], t.msgtype, t.qos, t.what) for t in self.specs],
+                                split_size=int(p.split_size_mb * 1e6),
                                 split_duration=p.split_duration_s, flush_period=p.flush_period_s,
                                 custom_data={"recorder": "ratatouille_nodes.recorder"})
         for spec in self.specs:
@@ -135,16 +157,29 @@ class Recorder(Node):
         self.create_timer(p.flush_period_s, self._flush)
         self.get_logger().info(f"recording {len(self.specs)} topics to {self.bag.resolve()}")
 
-    def _callback(self, topic: str):
-        decimation = self.decimation.get(topic, 1)
+    def _learn_qos(self, full: str) -> None:
+        """Ask the graph for ``full``'s publishers' offers (kept once some publisher is seen)."""
+        offers = offered_qos(self, full)
+        if offers:
+            self.writer.set_offered_qos(full, offers)
+            self.qos_pending.discard(full)
+
+    def _callback(self, name: str):
+        decimation = self.decimation.get(name, 1)
+        topic = self.full[name]
 
         def on_message(data: bytes) -> None:
             if decimation > 1:
-                self.seen[topic] += 1
-                if (self.seen[topic] - 1) % decimation:
+                self.seen[name] += 1
+                if (self.seen[name] - 1) % decimation:
                     return
             if self.writer.failed:
                 return
+            if topic in self.qos_pending:
+                # Its first message: the publisher that sent it is in the graph now. The offers
+                # go into the topic's channel with this message and are fixed from here on.
+                self._learn_qos(topic)
+                self.qos_pending.discard(topic)
             stamp = self.get_clock().now().nanoseconds
             if stamp <= 0:
                 # Sim time before the first /clock: keep it (a latched path arrives now) and
@@ -164,6 +199,8 @@ class Recorder(Node):
     def _flush(self) -> None:
         if self.writer.failed:
             return
+        for topic in sorted(self.qos_pending):   # topics with publishers but no message yet
+            self._learn_qos(topic)
         try:
             self.writer.flush()
         except BagWriteError as exc:

@@ -27,7 +27,16 @@ _counter = itertools.count()
 
 
 def unique_domain() -> int:
-    """A domain id in [1, 100] unlikely to collide with another test of this run."""
+    """A domain id unlikely to collide with another test of this run.
+
+    With ``ROS_DOMAIN_ID`` set, one of the ten ids of its decade (``83`` -> 80..89; 1..9 for
+    0..9), so runs that share a machine with their own ids stay apart; otherwise one in [1, 100].
+    """
+    given = os.environ.get("ROS_DOMAIN_ID", "")
+    if given.isdigit():
+        decade = int(given) // 10 * 10
+        ids = [d for d in range(decade, decade + 10) if d != 0]
+        return ids[(os.getpid() * 7 + next(_counter) * 3) % len(ids)]
     return 1 + (os.getpid() * 7 + next(_counter) * 13) % 100
 
 

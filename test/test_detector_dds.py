@@ -27,7 +27,7 @@ START_TIMEOUT = 60.0     # also bounds valid metadata: the detector traces and f
 def _image(arr: np.ndarray, sec: int, encoding: str = "mono16") -> Image:
     msg = Image()
     msg.header.stamp = Time(sec=sec, nanosec=0)
-    msg.header.frame_id = "os_sensor"
+    msg.header.frame_id = "os_lidar"           # as ouster-ros stamps its images
     msg.height, msg.width = arr.shape
     msg.encoding = encoding
     msg.is_bigendian = 0
@@ -111,7 +111,7 @@ def test_detector_node_good_and_malformed_frames(tmp_path, frame):
         assert probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), START_TIMEOUT), proc.log()
         assert until(lambda: len(out) >= 1, lambda: send(f.reflec, f.range)), proc.log()[-3000:]
         msg = out[0]
-        assert msg.header.frame_id == "os_sensor"
+        assert msg.header.frame_id == "os_sensor"  # where the positions are: not the images' os_lidar
         pos = np.array([[d.position.x, d.position.y] for d in msg.detections])
         assert len(pos) == 2, pos
         for gt in ([3.0, 0.5], [5.0, -2.5]):

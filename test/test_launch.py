@@ -43,6 +43,39 @@ def test_stack_file_errors_name_the_problem(tmp_path):
         parse_overrides(["justakey"])
 
 
+def test_namespace_and_extends(tmp_path):
+    base = tmp_path / "base.yaml"
+    base.write_text(STACK.replace("use_sim_time: false", "use_sim_time: true\nnamespace: j100_0000"))
+    child = tmp_path / "child.yaml"
+    child.write_text(f"""
+name: child
+extends: {base}
+nodes:
+  mpc:
+    module: ratatouille_nodes.mpc
+    set: {{horizon: 3.0}}
+  markers:
+    module: ratatouille_nodes.markers
+    namespace: ""
+""")
+    stack = load_stack(child)
+    assert [n.name for n in stack.nodes] == ["bridge", "mpc", "markers"]      # mpc replaced, markers added
+    bridge, mpc, markers = stack.nodes
+    assert bridge.set["scenario"] == "straight_s1_d0" and mpc.set == {"horizon": 3.0} and not mpc.params
+    assert mpc.use_sim_time and mpc.namespace == "j100_0000"                  # the base's defaults
+    assert markers.namespace == "" and "__ns:=/j100_0000" not in " ".join(markers.command())
+    cmd = mpc.command()
+    assert cmd[cmd.index("__ns:=/j100_0000") - 1] == "-r"
+    loop = tmp_path / "loop.yaml"
+    loop.write_text(f"extends: {loop}\nnodes: {{a: {{module: ratatouille_nodes.mpc}}}}\n")
+    with pytest.raises(ValueError, match="loops back"):
+        load_stack(loop)
+    typo = tmp_path / "typo.yaml"
+    typo.write_text("namespaces: x\nnodes: {a: {module: ratatouille_nodes.mpc}}\n")
+    with pytest.raises(ValueError, match="unknown top-level keys \\['namespaces'\\]"):
+        load_stack(typo)
+
+
 def test_a_node_dying_stops_the_whole_stack_loudly(tmp_path):
     stack_file = tmp_path / "s.yaml"
     stack_file.write_text(STACK)

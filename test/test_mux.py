@@ -287,3 +287,35 @@ def test_rounding_sized_backward_steps_are_not_resets():
     assert out.active_source == "autonomous" and out.events == ()
     mux.autonomous(0.5, 0.0, now=t + 0.05)
     assert mux.output(t + 0.05 - 2e-7).active_source == "autonomous"
+
+
+# ---------------------------------------------------------------- one e-stop stream from several subscriptions
+def test_estop_stream_applies_each_message_once_in_publication_order():
+    from ratatouille.runtime.mux import EstopStream
+
+    # A latched publisher's release then lock, heard through two subscriptions whose callbacks
+    # interleave: the late copy of the release must not unlock.
+    s = EstopStream()
+    release, lock = (False, 100, 1), (True, 200, 2)
+    applied = [m[0] for m in (release, lock, release, lock) if s.accept(*m)]
+    assert applied == [False, True] and s.duplicates == 2
+    # A latched publisher's history (an old lock) arriving after a newer live message: a lock is
+    # applied anyway (the safe side), an old release is not.
+    s = EstopStream()
+    assert s.accept(False, 500, 7)
+    assert s.accept(True, 300, 3)             # older lock: applied
+    assert not s.accept(False, 400, 4)        # older release: a newer message has spoken
+    assert s.stale_releases == 1
+    assert s.accept(False, 600, 8)            # a new release unlocks
+    # no source timestamp from the middleware: everything is applied
+    s = EstopStream()
+    assert all(s.accept(v, 0, 1) for v in (True, True, False))
+
+
+def test_estop_stream_memory_is_bounded():
+    from ratatouille.runtime.mux import EstopStream
+
+    s = EstopStream(memory=8)
+    for i in range(1, 100):
+        assert s.accept(True, i, i)
+    assert len(s._seen) == 8 and not s.accept(True, 99, 99)

@@ -368,3 +368,138 @@ def test_fake_jackal_moves_as_commanded_and_stops_after_timeout(setups):
     assert 0.5 <= dist <= 1.2     # 1 s commanded + 0.5 s until the timeout, at 0.5 m/s
     assert end_pose.orientation == start.orientation    # straight: heading unchanged
     assert jackal.alive() and "non-finite command ignored" in jackal.log()
+
+
+# ---------------------------------------------------------------------------- e-stop from any publisher
+def _estop_driver(s: Setup):
+    d = MuxDriver(s)
+    d.wait_started()
+    d.settle_silent()
+    return d
+
+
+def _locks_and_releases(d: MuxDriver, pub) -> None:
+    """``pub`` locks the mux (zero under joystick and autonomous input), then releases it."""
+    pub.publish(Bool(data=True))
+    assert d.wait_status(lambda m: m.estop, auto=(0.5, 0.0)), d.s.logs()
+    start = len(d.status)
+    d.drive(0.6, joy_msg=joy(lin=1.0), auto=(1.0, 0.5))
+    locked = d.status[start:]
+    assert len(locked) >= 3 and all(m.estop and m.command.linear.x == 0.0 for m in locked), \
+        [m.reason for m in locked]
+    pub.publish(Bool(data=False))
+    assert d.wait_status(lambda m: not m.estop and m.active_source == "autonomous", auto=(0.5, 0.0)), d.s.logs()
+    d.settle_silent()
+
+
+def test_mux_estop_locks_from_a_volatile_publisher(setups):
+    # Clearpath's platform/emergency_stop is published volatile: a transient-local subscription
+    # alone never matches it (0 messages and an incompatible-QoS warning).
+    d = _estop_driver(setups["mux"])
+    p = d.s.probe
+    pub = p.node.create_publisher(Bool, "/ratatouille/estop", RELIABLE_QOS)
+    assert p.spin_until(lambda: pub.get_subscription_count() >= 1, 20.0), d.s.logs()
+    p.spin_for(0.3)
+    _locks_and_releases(d, pub)
+    # a best-effort publisher is heard too
+    best_effort = p.node.create_publisher(Bool, "/ratatouille/estop", SENSOR_QOS)
+    assert p.spin_until(lambda: best_effort.get_subscription_count() >= 1, 20.0), d.s.logs()
+    p.spin_for(0.3)
+    _locks_and_releases(d, best_effort)
+    assert "incompatible QoS" not in d.s.procs[0].log()
+    p.node.destroy_publisher(pub)
+    p.node.destroy_publisher(best_effort)
+
+
+def test_mux_estop_locks_from_a_transient_local_publisher_once_each(setups):
+    d = _estop_driver(setups["mux"])
+    p = d.s.probe
+    pub = p.node.create_publisher(Bool, "/ratatouille/estop", LATCHED_QOS)
+    assert p.spin_until(lambda: pub.get_subscription_count() >= 3, 20.0), d.s.logs()   # all three match it
+    p.spin_for(0.3)
+    log0 = d.s.procs[0].log().count("e-stop LOCKED")
+    _locks_and_releases(d, pub)
+    # heard through two subscriptions, applied once: one lock, one release in the log
+    assert d.s.procs[0].log().count("e-stop LOCKED") == log0 + 1
+    # releases and locks in quick succession: each applied once, in order (a copy of a release
+    # heard late through another subscription must not unlock again), ending locked
+    locks0, releases0 = (d.s.procs[0].log().count(w) for w in ("e-stop LOCKED", "e-stop released"))
+    for _ in range(5):
+        pub.publish(Bool(data=False))
+        p.spin_for(0.05)
+        pub.publish(Bool(data=True))
+        p.spin_for(0.05)
+    assert d.wait_status(lambda m: m.estop, auto=(0.5, 0.0)), d.s.logs()
+    p.spin_for(0.5)
+    log = d.s.procs[0].log()
+    assert (log.count("e-stop LOCKED") - locks0, log.count("e-stop released") - releases0) == (5, 4)
+    start = len(d.status)
+    d.drive(0.8, auto=(0.5, 0.0))
+    assert all(m.estop for m in d.status[start:]), [m.reason for m in d.status[start:]]
+    pub.publish(Bool(data=False))
+    assert d.wait_status(lambda m: not m.estop, auto=(0.5, 0.0)), d.s.logs()
+    d.settle_silent()
+    p.node.destroy_publisher(pub)
+
+
+@pytest.fixture(scope="module")
+def fresh_muxes(tmp_path_factory):
+    """Two more muxes: one started after a transient-local publisher latched a lock, one in
+    heartbeat mode (``estop_timeout``)."""
+    log_dir = tmp_path_factory.mktemp("mux_estop")
+    dl, dh = unique_domain(), unique_domain()
+    latched = Probe(dl, name="probe_latched")
+    pub = latched.node.create_publisher(Bool, "/ratatouille/estop", LATCHED_QOS)
+    pub.publish(Bool(data=True))                     # locked before the mux exists
+    (log_dir / "latched").mkdir(), (log_dir / "heartbeat").mkdir()
+    procs = [NodeProcess("override_mux", dl, log_dir / "latched", params_file=ROOT / "params/override_mux.yaml"),
+             NodeProcess("override_mux", dh, log_dir / "heartbeat", params_file=ROOT / "params/override_mux.yaml",
+                         params={"estop_timeout": 0.5})]
+    heartbeat = Probe(dh, name="probe_heartbeat")
+    try:
+        yield {"latched": Setup(dl, procs[:1], latched), "latched_pub": pub,
+               "heartbeat": Setup(dh, procs[1:], heartbeat)}
+    finally:
+        latched.close()
+        heartbeat.close()
+        codes = [proc.stop() for proc in procs]
+        assert codes == [0, 0], codes
+
+
+def test_mux_hears_a_lock_latched_before_it_started(fresh_muxes):
+    s = fresh_muxes["latched"]
+    d = MuxDriver(s)
+    d.wait_started()
+    # the latched lock arrives through the transient-local subscription: locked from the start
+    assert d.wait_status(lambda m: m.estop, auto=(0.8, 0.0)), s.logs()
+    start = len(d.status)
+    d.drive(0.6, joy_msg=joy(lin=1.0), auto=(0.8, 0.0))
+    assert all(m.estop and m.command.linear.x == 0.0 for m in d.status[start:])
+    fresh_muxes["latched_pub"].publish(Bool(data=False))
+    assert d.wait_status(lambda m: not m.estop and m.active_source == "autonomous", auto=(0.8, 0.0)), s.logs()
+
+
+def test_mux_heartbeat_estop_locks_when_the_heartbeat_stops(fresh_muxes):
+    s = fresh_muxes["heartbeat"]
+    d = MuxDriver(s)
+    d.wait_started()
+    p = s.probe
+    pub = p.node.create_publisher(Bool, "/ratatouille/estop", RELIABLE_QOS)    # a volatile heartbeat
+    assert p.spin_until(lambda: pub.get_subscription_count() >= 1, 20.0), s.logs()
+
+    def beat(seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            pub.publish(Bool(data=False))
+            d.drive(0.1, auto=(0.6, 0.0))
+
+    beat(0.5)
+    assert d.wait_status(lambda m: not m.estop and m.active_source == "autonomous", auto=(0.6, 0.0)), s.logs()
+    start = len(d.status)
+    beat(1.0)
+    assert not any(m.estop for m in d.status[start:]), [m.reason for m in d.status[start:]]
+    # silence: locked within the 0.5 s timeout (and a margin for a busy machine), inputs or not
+    assert d.wait_status(lambda m: m.estop, timeout=3.0, auto=(0.6, 0.0)), s.logs()
+    assert d.status[-1].command.linear.x == 0.0
+    beat(0.5)
+    assert d.wait_status(lambda m: not m.estop, auto=(0.6, 0.0)), s.logs()

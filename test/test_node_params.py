@@ -36,6 +36,7 @@ WRONG_TYPE = {
     "sim_bridge": ("seed", "one"),
     "recorder": ("flush_period_s", "often"),
     "bag_player": ("clock_step", "small"),
+    "markers": ("pose_timeout", "soon"),
 }
 
 

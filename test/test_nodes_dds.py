@@ -212,6 +212,7 @@ def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
     pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
     cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
     chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
+    candidates = probe.listen(ActionChunk, "/ratatouille/policy/candidates", RELIABLE_QOS)
     _wait_matched(probe, [pub], proc)
     policy = load_policy(setups["good"])
 
@@ -239,6 +240,13 @@ def test_policy_node_drives_on_fresh_states_and_stops_when_they_stop(setups):
         np.testing.assert_allclose(np.column_stack([ch.v, ch.omega]), want, atol=1e-5)
         assert abs(sum(ch.probabilities) - 1.0) < 1e-4 and len(ch.probabilities) == 27
         assert ch.selected == int(np.argmax(ch.probabilities))
+        # every mode (what the markers node draws): K x H, the executed one among them
+        probe.spin_until(lambda: any(c.header.stamp == ch.header.stamp for c in candidates), 2.0)
+        cand = [c for c in candidates if c.header.stamp == ch.header.stamp][-1]
+        k_modes, h = len(cand.probabilities), len(ch.v)
+        assert k_modes == 27 and len(cand.v) == len(cand.omega) == k_modes * h and cand.selected == ch.selected
+        modes = np.stack([np.reshape(cand.v, (k_modes, h)), np.reshape(cand.omega, (k_modes, h))], -1)
+        np.testing.assert_allclose(modes[cand.selected], want, atol=1e-5)
         probe.spin_for(0.02)
         driving = [c for c in cmds if c.twist.linear.x != 0.0]
         assert driving, "no non-zero command for a fresh state"

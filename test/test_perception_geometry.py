@@ -2,6 +2,7 @@
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -148,3 +149,89 @@ def test_renderer_frames_are_plausible_and_seeded():
                             np.array([[1.5, 0]])), rng)
     u0, v0, u1, v1 = near.boxes[0]
     assert v1 - v0 > 50 and 480 < (u0 + u1) / 2 < 544   # ahead = the middle columns
+
+
+# ---------------------------------------------------------------- metadata layouts (legacy firmware 2.x)
+#: Real sensors' metadata files (ouster-sdk's test recordings), kept beside the repository, not in it.
+REAL_METADATA = Path(__file__).resolve().parents[2] / "shared" / "real_ouster" / "metadata"
+
+
+def _legacy_layout(modern: dict) -> dict:
+    """A flat ouster-ros metadata dict rewritten the way firmware 2.x (before 2.5) lays it out."""
+    d = dict(modern)
+    b2l = np.asarray(d.pop("beam_to_lidar_transform"), float).reshape(4, 4)
+    only_radius = np.eye(4)
+    only_radius[0, 3] = b2l[0, 3]
+    assert np.array_equal(b2l, only_radius), "the legacy layout can only say n along x"
+    d["lidar_origin_to_beam_origin_mm"] = float(b2l[0, 3])
+    width = int(d["lidar_mode"].split("x")[0])
+    d["data_format"] = {"pixel_shift_by_row": d.pop("pixel_shift_by_row"), "columns_per_frame": width,
+                        "pixels_per_column": len(d["beam_altitude_angles"]), "column_window": [0, width - 1]}
+    return d
+
+
+def _same_geometry(a: OusterMetadata, b: OusterMetadata, rng_seed: int = 3) -> None:
+    pa, pb = Projection(a), Projection(b)
+    np.testing.assert_allclose(pa.direction, pb.direction, rtol=0, atol=1e-9)     # unit vectors per pixel
+    np.testing.assert_allclose(pa.origin, pb.origin, rtol=0, atol=1e-9)
+    ranges = np.random.default_rng(rng_seed).uniform(0.3, 40.0, (a.height, a.width))
+    ranges[::7, ::5] = 0.0                                                          # no return
+    xa, xb = pa.points(ranges), pb.points(ranges)
+    assert np.array_equal(np.isnan(xa), np.isnan(xb))
+    np.testing.assert_allclose(xa[~np.isnan(xa)], xb[~np.isnan(xb)], rtol=0, atol=1e-9)
+
+
+def test_legacy_layout_parses_to_the_same_pixel_geometry():
+    modern = json.loads(synthetic_os0_128(1024).to_json())
+    legacy = _legacy_layout(modern)
+    assert "beam_to_lidar_transform" not in legacy and "pixel_shift_by_row" not in legacy
+    a, b = OusterMetadata.from_json(json.dumps(modern)), OusterMetadata.from_json(json.dumps(legacy))
+    assert (b.width, b.height, b.beam_origin_mm) == (a.width, a.height, a.beam_origin_mm)
+    _same_geometry(a, b)
+    # neither the transform nor the legacy radius: the transform is named as missing
+    del legacy["lidar_origin_to_beam_origin_mm"]
+    with pytest.raises(MetadataError, match="lacks beam_to_lidar_transform"):
+        OusterMetadata.from_json(json.dumps(legacy))
+    bad = _legacy_layout(modern)
+    bad["data_format"]["columns_per_frame"] = 2048
+    with pytest.raises(MetadataError, match="columns_per_frame 2048 disagrees with lidar_mode '1024x10'"):
+        OusterMetadata.from_json(json.dumps(bad))
+
+
+@pytest.mark.parametrize("name", ["os0_v230_lb", "os1_v230_lb"])
+def test_real_legacy_metadata_matches_its_current_layout(name):
+    """Firmware 2.3.0 files (OS0-128, OS1-128) and ouster-sdk's re-serialisation of each in the
+    current layout give the same pixel geometry."""
+    legacy_file, sdk_file = REAL_METADATA / f"{name}.json", REAL_METADATA / f"{name}.sdk.json"
+    if not legacy_file.exists():
+        pytest.skip("no real Ouster metadata beside the repository")
+    legacy_text = legacy_file.read_text()
+    raw = json.loads(legacy_text)
+    assert "beam_to_lidar_transform" not in raw and "pixel_shift_by_row" in raw["data_format"]
+    legacy, modern = OusterMetadata.from_json(legacy_text), OusterMetadata.from_json(sdk_file.read_text())
+    assert legacy.height == 128 and legacy.width == 1024
+    assert legacy.beam_origin_mm == pytest.approx(raw["lidar_origin_to_beam_origin_mm"])
+    _same_geometry(legacy, modern)
+
+
+def test_current_layout_projection_is_the_documented_formula():
+    """The projection of a current-layout file, against the module doc's formulas written afresh."""
+    sdk = REAL_METADATA / "os0_v301.sdk.json"
+    meta = OusterMetadata.from_json(sdk.read_text()) if sdk.exists() else synthetic_os0_128(1024)
+    h, w = meta.height, meta.width
+    proj = Projection(meta)
+    u, v = np.meshgrid(np.arange(h), np.arange(w), indexing="ij")
+    m = (v - meta.pixel_shift_by_row[u]) % w
+    theta_e = 2 * np.pi * (1 - m / w)
+    theta_a = -2 * np.pi * meta.azimuth_deg[u] / 360
+    phi = 2 * np.pi * meta.altitude_deg[u] / 360
+    n = math.hypot(meta.beam_to_lidar[0, 3], meta.beam_to_lidar[2, 3]) / 1000
+    r = 7.3
+    lidar = ((r - n) * np.stack([np.cos(theta_e + theta_a) * np.cos(phi), np.sin(theta_e + theta_a) * np.cos(phi),
+                                 np.sin(phi)], -1)
+             + n * np.stack([np.cos(theta_e), np.sin(theta_e), 0 * theta_e], -1)
+             + np.array([0, 0, meta.beam_to_lidar[2, 3] / 1000]))
+    sensor = lidar @ meta.lidar_to_sensor[:3, :3].T + meta.lidar_to_sensor[:3, 3] / 1000
+    np.testing.assert_allclose(proj.points(np.full((h, w), r)), sensor, rtol=0, atol=1e-12)
+    # and back: sensor_to_lidar undoes lidar_to_sensor_transform (os_sensor -> os_lidar)
+    np.testing.assert_allclose(meta.sensor_to_lidar(sensor), lidar, rtol=0, atol=1e-12)

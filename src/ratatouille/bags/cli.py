@@ -5,26 +5,32 @@ from __future__ import annotations
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 
+from . import names as bag_names
 from .extract import BagError, BagExtraction, ExtractConfig, extract_bag
 
 
-def _extract_one(path: str) -> BagExtraction:
+def _extract_one(path: str, names: bag_names.TopicNames = bag_names.TopicNames()) -> BagExtraction:
     try:
-        return extract_bag(path, ExtractConfig())
+        return extract_bag(path, ExtractConfig(), names)
     except BagError as exc:
         return BagExtraction(path, error=str(exc))
     except Exception as exc:  # noqa: BLE001 - one broken bag must not stop the others
         return BagExtraction(path, error=f"{path}: extraction failed: {type(exc).__name__}: {exc}")
 
 
-def extract_many(bags, workers: int = 1) -> list[BagExtraction]:
-    """Extract every bag (in ``workers`` processes); failures come back with ``error`` set."""
+def extract_many(bags, workers: int = 1, names: bag_names.TopicNames = bag_names.TopicNames()) -> list[BagExtraction]:
+    """Extract every bag (in ``workers`` processes); failures come back with ``error`` set.
+
+    ``names``: how the bags name the roles (:mod:`ratatouille.bags.names`).
+    """
     bags = [str(b) for b in bags]
+    one = partial(_extract_one, names=names)
     if workers <= 1 or len(bags) <= 1:
-        return [_extract_one(b) for b in bags]
+        return [one(b) for b in bags]
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(_extract_one, bags))
+        return list(pool.map(one, bags))
 
 
 def write_dataset(results: list[BagExtraction], out) -> int:
@@ -67,7 +73,12 @@ def summary_lines(results: list[BagExtraction]) -> tuple[list[str], dict]:
 
 
 def extract_main(args) -> int:
-    results = extract_many(args.bags, args.workers)
+    try:
+        names = bag_names.from_arguments(args)
+    except ValueError as exc:
+        print(f"ERROR {exc}", file=sys.stderr)
+        return 2
+    results = extract_many(args.bags, args.workers, names)
     lines, summary = summary_lines(results)
     for line in lines:
         print(line, file=sys.stderr if line.startswith("ERROR") else sys.stdout)
@@ -85,4 +96,5 @@ def add_subcommand(sub) -> None:
     p.add_argument("bags", nargs="+", help="rosbag2 bag directories (or .mcap files)")
     p.add_argument("--out", required=True, help="dataset .npz")
     p.add_argument("--workers", type=int, default=1, help="parallel processes over bags")
+    bag_names.add_arguments(p)
     p.set_defaults(func=extract_main)

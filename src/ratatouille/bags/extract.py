@@ -27,6 +27,11 @@ Rules (docs/bags.md):
 * Episodes split where a tick yields no state, no fresh executed command or no source, at a
   new taught path, and at gaps (more than 1.5 ``dt`` between ticks); episodes shorter than
   ``min_episode_samples`` are dropped.
+
+Topics are found by role (:mod:`ratatouille.bags.names`): the ``ROLE_topic`` fields of
+:class:`ExtractConfig` are the roles' names, matched in bags of any recorder (leading slash, robot
+namespace, per-role overrides). A bag without pose, tracks, path, executed command or mux status
+is an error naming the missing roles and the topics it has.
 """
 
 from __future__ import annotations
@@ -34,8 +39,9 @@ from __future__ import annotations
 import copy
 import itertools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
+from typing import Iterable, Mapping
 
 import numpy as np
 
@@ -46,12 +52,8 @@ from ratatouille.core.paths import PathPolyline
 from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
 from ratatouille.core.state import PolicyState
 from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
+from .names import BagError, Resolved, TopicNames, absolute, resolve
 from .types import typestore
-
-
-
-class BagError(Exception):
-    """A bag that cannot be read or makes no sense; the message names the bag and the problem."""
 
 
 @dataclass(frozen=True)
@@ -67,6 +69,18 @@ class ExtractConfig:
     tie_window: float = 0.02
     min_episode_samples: int = 4
     use_recorded_ticks: bool = True
+
+    def roles(self) -> dict:
+        """Role -> topic name: the ``ROLE_topic`` fields."""
+        return {f.name[:-len("_topic")]: getattr(self, f.name) for f in fields(self) if f.name.endswith("_topic")}
+
+    def required_roles(self) -> tuple:
+        """The roles a bag must have messages on (tracks only when the assembler requires them)."""
+        return ("pose", "path", "command", "status") + (("tracks",) if self.assembler.require_tracks else ())
+
+    def with_topics(self, resolved: Resolved) -> "ExtractConfig":
+        """This configuration reading the bag's own names for the roles it found."""
+        return replace(self, **{f"{role}_topic": name for role, name in resolved.topics.items() if name})
 
 
 @dataclass
@@ -122,9 +136,27 @@ def states_equal(a: PolicyState | None, b: PolicyState) -> bool:
     return agreement(a, b) == 4
 
 
-def decoded_messages(bag, topics):
+def bag_topics(bag) -> dict[str, tuple[str, int]]:
+    """``{topic: (msgtype, message count)}`` of a bag, names as stored (raises :class:`BagError`)."""
+    from rosbags.rosbag2 import Reader
+
+    try:
+        with Reader(Path(bag)) as reader:
+            counts: dict[str, int] = {}
+            types = {}
+            for c in reader.connections:
+                counts[c.topic] = counts.get(c.topic, 0) + c.msgcount
+                types[c.topic] = c.msgtype
+            return {t: (types[t], counts[t]) for t in types}
+    except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
+        raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+
+
+def decoded_messages(bag, topics: Iterable[str] | Mapping[str, str]):
     """Yield ``(bag_time_s, topic, msgtype, raw, msg)`` for ``topics`` in bag order.
 
+    ``topics`` names the wanted topics, matched with or without a leading slash and reported
+    under the name asked for; a mapping ``{bag topic: name}`` reports each under its value.
     rosbag2's Reader with the project's typestore: AnyReader would re-parse the embedded
     definitions of every bag, which costs more than reading a short bag. Every failure
     (unreadable file, undecodable message) is a :class:`BagError` naming the bag.
@@ -132,17 +164,18 @@ def decoded_messages(bag, topics):
     from rosbags.rosbag2 import Reader
 
     store = typestore()
-    wanted = set(topics)
+    as_name = ({absolute(k): v for k, v in topics.items()} if isinstance(topics, Mapping)
+               else {absolute(t): t for t in topics})
     try:
         with Reader(Path(bag)) as reader:
-            conns = [c for c in reader.connections if c.topic in wanted]
+            conns = [c for c in reader.connections if absolute(c.topic) in as_name]
             for conn, t, raw in reader.messages(connections=conns):
                 try:
                     msg = store.deserialize_cdr(raw, conn.msgtype)
                 except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
                     raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
                                    f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
-                yield t * 1e-9, conn.topic, conn.msgtype, raw, msg
+                yield t * 1e-9, as_name[absolute(conn.topic)], conn.msgtype, raw, msg
     except BagError:
         raise
     except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
@@ -259,10 +292,20 @@ def _ticks(data: dict, events: list, cfg: ExtractConfig) -> tuple[np.ndarray, di
 
 
 # ---------------------------------------------------------------- extraction
-def extract_bag(bag, cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
-    """Rebuild states and executed actions of one bag (raises :class:`BagError`)."""
+def resolve_topics(bag, cfg: ExtractConfig = ExtractConfig(), names: TopicNames = TopicNames()) -> Resolved:
+    """The bag's topic of each extraction role (raises :class:`BagError` naming the missing ones)."""
+    return resolve(bag, bag_topics(bag), cfg.roles(), names, cfg.required_roles())
+
+
+def extract_bag(bag, cfg: ExtractConfig = ExtractConfig(), names: TopicNames = TopicNames()) -> BagExtraction:
+    """Rebuild states and executed actions of one bag (raises :class:`BagError`).
+
+    ``names`` says how the bag names the roles (:mod:`ratatouille.bags.names`; by default the
+    namespace is found from the bag).
+    """
     bag = Path(bag)
     result = BagExtraction(str(bag))
+    cfg = cfg.with_topics(resolve_topics(bag, cfg, names))
     data = read_inputs(bag, cfg)
     events = _events(data, cfg, result)
     if not events:

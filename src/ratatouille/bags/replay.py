@@ -34,7 +34,8 @@ from ratatouille.core import topics
 from ratatouille.core.geometry import relative_poses
 from ratatouille.core.messages import header_seconds, pose_of_odometry
 
-from .extract import BagError, decoded_messages
+from .extract import BagError, bag_topics, decoded_messages  # noqa: F401 - bag_topics: re-exported
+from .names import Resolved, TopicNames, resolve
 
 #: Inputs of an override_mux + fake_jackal replay; the autonomous source is whichever of the
 #: two command topics the bag holds (VT&R3's MPC while collecting, the policy when deployed).
@@ -45,6 +46,15 @@ STATE_INPUTS = (topics.DETECTIONS, topics.LOCALISED_POSE, topics.TAUGHT_PATH, to
 COMMAND_TOPIC, STATUS_TOPIC, ODOM_TOPIC = topics.PLATFORM_COMMAND, topics.MUX_STATUS, topics.WHEEL_ODOMETRY
 #: Autonomous-source topic -> whether it is stamped (the mux's ``autonomous_stamped``).
 AUTONOMOUS_TOPICS = {topics.MPC_COMMAND: False, topics.POLICY_COMMAND: True}
+#: The roles a mux replay reads (:data:`ratatouille.core.topics.BAG_ROLES` names them), by role.
+REPLAY_ROLES = {r: topics.BAG_ROLES[r] for r in ("joy", "mpc_command", "policy_command", "estop", "command",
+                                                 "status", "odom")}
+
+
+def resolve_replay_topics(bag, names: TopicNames = TopicNames(), required=("command",)) -> Resolved:
+    """The bag's topic of each replay role; by default the executed command is required (raises
+    BagError naming the missing role and the bag's topics)."""
+    return resolve(bag, bag_topics(bag), REPLAY_ROLES, names, required=required)
 
 
 @dataclass(frozen=True)
@@ -64,24 +74,22 @@ def stamp_of(msg) -> float | None:
     return s if s is not None and s > 0 else None
 
 
-def bag_topics(bag) -> dict[str, tuple[str, int]]:
-    """``{topic: (msgtype, message count)}`` of a bag (raises :class:`BagError`)."""
+def bag_offers(bag) -> dict[str, list]:
+    """``{topic: offered QoS profiles}`` as the bag recorded them (``[]`` when it did not)."""
     from rosbags.rosbag2 import Reader
 
     try:
         with Reader(Path(bag)) as reader:
-            counts: dict[str, int] = {}
-            types = {}
-            for c in reader.connections:
-                counts[c.topic] = counts.get(c.topic, 0) + c.msgcount
-                types[c.topic] = c.msgtype
-            return {t: (types[t], counts[t]) for t in types}
+            return {c.topic: list(c.ext.offered_qos_profiles) for c in reader.connections}
     except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
         raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
 
 
 def read_messages(bag, topics) -> list[BagMessage]:
     """Every message of ``topics`` in the bag, decoded with the project typestore, in bag order.
+
+    ``topics``: names (matched with or without a leading slash, reported as asked), or a mapping
+    ``{bag topic: name to report}`` (:meth:`ratatouille.bags.names.Resolved.rename`).
 
     Raises
     ------

@@ -13,6 +13,13 @@ rosbags' ``AnyReader`` open as they are.
 Layout and metadata follow ``ros2 bag record -s mcap``: one directory ``NAME/`` with
 ``NAME_0.mcap``, ``NAME_1.mcap``, ... (a new file when ``split_size`` bytes or
 ``split_duration`` seconds are reached) and a version 9 ``metadata.yaml`` listing every file.
+Topic names are stored as given (the recorder gives full names). Each topic carries the QoS
+profiles its publishers offered (``offered_qos``, :meth:`BagWriter.set_offered_qos`), in
+``metadata.yaml`` and in its MCAP channel, and the channel carries the type's RIHS01 hash as
+``topic_type_hash`` (rosbags' own MCAP writer writes neither). A topic's channel is created in
+each file at its first message there; its offers are fixed from its first message on (a
+channel may not change, and rosbags reads a topic only where the channel's offers equal the
+metadata's), before that they may still be set.
 
 Write errors (a full disk, ``EFBIG``): the failed checkpoint is undone by rewriting the
 previous summary over its own, already allocated bytes, and :class:`BagWriteError` is raised;
@@ -27,11 +34,15 @@ import time
 from pathlib import Path
 
 import yaml
-from rosbags.interfaces import Connection, ConnectionExtRosbag2, MessageDefinition, MessageDefinitionFormat
+from io import BytesIO
+from typing import Mapping, Sequence
+
+from rosbags.interfaces import Connection, ConnectionExtRosbag2, MessageDefinition, MessageDefinitionFormat, Qos
 from rosbags.rosbag2.enums import CompressionMode
-from rosbags.rosbag2.storage_mcap import McapWriter
+from rosbags.rosbag2.storage_mcap import Channel, McapWriter, write_channel, write_string
 
 from ratatouille.core.topics import TopicSpec
+from .qos import offers_metadata, offers_yaml
 from .types import msgdef_and_hash
 
 ROS_DISTRO = "jazzy"
@@ -87,15 +98,18 @@ class _CheckpointedMcap(McapWriter):
         self.summary = b""
         self.closed = False
 
-    def move_records_out_of_chunk(self) -> None:
-        """Schemas and channels go to the data section as plain records, not into a chunk.
-
-        rosbags puts them into the pending chunk; a checkpoint before the first message would
-        then have to write a chunk without messages.
-        """
-        self.bio.write(self.chunk.bio.getvalue())
-        self.chunk.bio.seek(0)
-        self.chunk.bio.truncate()
+    def add_connection(self, connection: Connection, offered_qos_profiles: str) -> None:
+        """rosbags' channel record plus ``topic_type_hash`` in its metadata, as rosbag2 writes it."""
+        metadata = BytesIO()
+        write_string(metadata, "offered_qos_profiles")
+        write_string(metadata, offered_qos_profiles)
+        if connection.digest:
+            write_string(metadata, "topic_type_hash")
+            write_string(metadata, connection.digest)
+        self.channels.append(Channel(connection.id, connection.msgtype, connection.topic,
+                                     connection.ext.serialization_format, metadata.getvalue()))
+        self.channel_stats[connection.id] = 0
+        write_channel(self.chunk.bio, self.channels[-1], self.schemas)
 
     @property
     def size(self) -> int:
@@ -150,10 +164,14 @@ class BagWriter:
         Wall seconds between checkpoints (what a SIGKILL can lose).
     custom_data : dict, optional
         ``custom_data`` of ``metadata.yaml`` (strings).
+    offered_qos : mapping, optional
+        Topic -> the QoS profiles its publishers offered (``ratatouille.bags.qos``); topics
+        without stay ``[]`` until :meth:`set_offered_qos`.
     """
 
     def __init__(self, path, topics, split_size: int = 0, split_duration: float = 0.0,
-                 flush_period: float = 1.0, custom_data: dict | None = None):
+                 flush_period: float = 1.0, custom_data: dict | None = None,
+                 offered_qos: Mapping[str, Sequence[Qos]] | None = None):
         self.path = Path(path)
         if self.path.exists():
             raise FileExistsError(f"{self.path} exists already: not overwriting a bag")
@@ -162,6 +180,8 @@ class BagWriter:
         self.flush_period = float(flush_period)
         self.custom_data = {str(k): str(v) for k, v in (custom_data or {}).items()}
         self._defs = {t.msgtype: msgdef_and_hash(t.msgtype) for t in self.topics.values()}
+        self.offered: dict[str, list] = {name: list((offered_qos or {}).get(name, ())) for name in self.topics}
+        self.fixed: set[str] = set()       # topics whose offers are in a channel already
         self.path.mkdir(parents=True)
         self.files: list[dict] = []        # per file: path, start, end, count
         self.counts = {name: 0 for name in self.topics}
@@ -176,19 +196,35 @@ class BagWriter:
         name = f"{self.path.name}_{len(self.files)}.mcap"
         f = _CheckpointedMcap(self.path / name)
         self._conns = {}
-        for i, t in enumerate(self.topics.values(), start=1):
-            text, digest = self._defs[t.msgtype]
-            conn = Connection(id=i, topic=t.name, msgtype=t.msgtype,
-                              msgdef=MessageDefinition(MessageDefinitionFormat.MSG, text), digest=digest,
-                              msgcount=0, ext=ConnectionExtRosbag2("cdr", []), owner=self)
-            if t.msgtype not in {s.name for s in f.schemas}:
-                f.add_msgtype(conn)
-            f.add_connection(conn, "[]")
-            self._conns[t.name] = conn
-        f.move_records_out_of_chunk()
         self._file = f
         self.files.append({"path": name, "start": None, "end": None, "count": 0})
         self._checkpoint()
+
+    def _connection(self, topic: str) -> Connection:
+        """The topic's connection in the current file, created (schema, channel) on first use."""
+        conn = self._conns.get(topic)
+        if conn is None:
+            t = self.topics[topic]
+            text, digest = self._defs[t.msgtype]
+            conn = Connection(id=list(self.topics).index(topic) + 1, topic=t.name, msgtype=t.msgtype,
+                              msgdef=MessageDefinition(MessageDefinitionFormat.MSG, text), digest=digest,
+                              msgcount=0, ext=ConnectionExtRosbag2("cdr", list(self.offered[topic])), owner=self)
+            if t.msgtype not in {s.name for s in self._file.schemas}:
+                self._file.add_msgtype(conn)
+            self._file.add_connection(conn, offers_yaml(self.offered[topic]))
+            self._conns[topic] = conn
+            self.fixed.add(topic)
+        return conn
+
+    def set_offered_qos(self, topic: str, offers: Sequence[Qos]) -> bool:
+        """Record the QoS profiles ``topic``'s publishers offer; False (nothing changed) once the
+        topic has a channel, whose offers cannot change. KeyError for an unknown topic."""
+        if topic not in self.topics:
+            raise KeyError(topic)
+        if topic in self.fixed:
+            return False
+        self.offered[topic] = list(offers)
+        return True
 
     def _rotate(self) -> None:
         self._file.finish(self._metadata_text())
@@ -208,13 +244,14 @@ class BagWriter:
         """
         if self.failed:
             raise BagWriteError(self.failed)
-        conn = self._conns[topic]
+        if topic not in self.topics:
+            raise KeyError(topic)
         cur = self.files[-1]
         if cur["count"] and ((self.split_size and self._file.size >= self.split_size) or
                              (self.split_duration_ns and timestamp_ns - cur["start"] >= self.split_duration_ns)):
             self._guard(self._rotate)
             cur = self.files[-1]
-        self._file.write(conn, int(timestamp_ns), data)
+        self._file.write(self._connection(topic), int(timestamp_ns), data)
         cur["start"] = timestamp_ns if cur["start"] is None else min(cur["start"], timestamp_ns)
         cur["end"] = timestamp_ns if cur["end"] is None else max(cur["end"], timestamp_ns)
         cur["count"] += 1
@@ -282,7 +319,8 @@ class BagWriter:
             "message_count": self.message_count,
             "topics_with_message_count": [
                 {"topic_metadata": {"name": t.name, "type": t.msgtype, "serialization_format": "cdr",
-                                    "offered_qos_profiles": [], "type_description_hash": self._defs[t.msgtype][1]},
+                                    "offered_qos_profiles": offers_metadata(self.offered[t.name]),
+                                    "type_description_hash": self._defs[t.msgtype][1]},
                  "message_count": self.counts[t.name]}
                 for t in self.topics.values()],
             "compression_format": "",

@@ -30,12 +30,19 @@ STATE = "/ratatouille/state"
 POLICY_COMMAND = "/ratatouille/policy/cmd_vel"
 POLICY_CHUNK = "/ratatouille/policy/action_chunk"
 POLICY_SHIELD = "/ratatouille/policy/shield"
+#: Every mode's chunk (ActionChunk with v, omega of K x H row-major, K probabilities, the executed mode).
+POLICY_CANDIDATES = "/ratatouille/policy/candidates"
 # Override mux and platform.
 JOY = "joy"
 ESTOP = "/ratatouille/estop"
 PLATFORM_COMMAND = "platform/cmd_vel"
 MUX_STATUS = "/ratatouille/mux/status"
 WHEEL_ODOMETRY = "platform/odom"
+# What to look at (visualization_msgs/MarkerArray, the markers node).
+MARKERS_TRACKS = "/ratatouille/markers/tracks"
+MARKERS_PATH = "/ratatouille/markers/path"
+MARKERS_CHUNK = "/ratatouille/markers/chunk"
+MARKERS_CANDIDATES = "/ratatouille/markers/candidates"
 # Simulation only.
 HUMANS_GT = "/ratatouille/humans_gt"
 SIM_EPISODE = "/ratatouille/sim/episode"
@@ -78,6 +85,23 @@ IMAGE_TOPICS = (
 MUX_INPUTS = (JOY, MPC_COMMAND, POLICY_COMMAND, ESTOP)
 
 BY_NAME = {t.name: t for t in TOPICS + IMAGE_TOPICS}
+
+#: Bag roles: the topic each role of bag extraction (``ExtractConfig``'s ``ROLE_topic`` fields) and
+#: bag replay is looked up by, in a bag of any recorder (``ratatouille.bags.names``: a leading
+#: slash and a robot namespace are normalised; ``--topic ROLE=NAME`` names another topic).
+BAG_ROLES = {
+    "pose": LOCALISED_POSE,
+    "tracks": TRACKS,
+    "path": TAUGHT_PATH,
+    "command": PLATFORM_COMMAND,
+    "status": MUX_STATUS,
+    "state": STATE,
+    "joy": JOY,
+    "mpc_command": MPC_COMMAND,
+    "policy_command": POLICY_COMMAND,
+    "estop": ESTOP,
+    "odom": WHEEL_ODOMETRY,
+}
 
 
 def topic_spec(name: str, msgtype: str | None = None, qos: str | None = None) -> TopicSpec:

@@ -16,6 +16,19 @@ XYZ"; the SDK's ``make_xyz_lut``), written here from the formulas:
   column ``v`` of row ``u`` is measurement ``m = (v - shift[u]) mod W``.
 
 The range image is in 4 mm units (0 = no return), as ouster-ros publishes it.
+
+Metadata layouts (:meth:`OusterMetadata.from_json`, our own parser, so the detector needs no
+ouster-sdk): the current one (sections ``beam_intrinsics``, ``lidar_intrinsics``,
+``config_params``, ``lidar_data_format``), the flat one ouster-ros publishes, and the legacy
+firmware 2.x one: flat keys, ``pixel_shift_by_row`` (and ``columns_per_frame``) under
+``data_format``, and before firmware 2.5 no ``beam_to_lidar_transform`` but the beam-origin
+radius ``lidar_origin_to_beam_origin_mm``, which stands for the transform ``[[1, 0, 0, n],
+[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]`` (n mm along x, as ouster-sdk converts it). Either way
+the pixels get the same geometry.
+
+Frames: every position computed here is in the sensor frame (``os_sensor``), which
+``lidar_to_sensor_transform`` relates to the lidar frame (``os_lidar``, the frame ouster-ros
+stamps its images with); :meth:`OusterMetadata.sensor_to_lidar` converts.
 """
 
 from __future__ import annotations
@@ -32,6 +45,8 @@ DEFAULT_LIDAR_TO_SENSOR = np.array([[-1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 36.1
 #: Required metadata fields (docs/background.md, section 7); each is checked by name.
 REQUIRED_FIELDS = ("beam_altitude_angles", "beam_azimuth_angles", "pixel_shift_by_row",
                    "beam_to_lidar_transform", "lidar_mode")
+#: Legacy firmware (before 2.5): the beam-origin radius instead of ``beam_to_lidar_transform``.
+LEGACY_BEAM_ORIGIN = "lidar_origin_to_beam_origin_mm"
 
 
 class MetadataError(ValueError):
@@ -42,7 +57,8 @@ def _find(d: dict, name: str):
     """A field at the top level or in one of the nested sections newer firmware uses."""
     if name in d:
         return d[name]
-    for section in ("beam_intrinsics", "lidar_intrinsics", "config_params", "lidar_data_format"):
+    for section in ("beam_intrinsics", "lidar_intrinsics", "config_params", "lidar_data_format",
+                    "data_format"):         # data_format: legacy firmware 2.x
         sub = d.get(section)
         if isinstance(sub, dict) and name in sub:
             return sub[name]
@@ -78,6 +94,12 @@ class OusterMetadata:
     def height(self) -> int:
         return len(self.altitude_deg)
 
+    def sensor_to_lidar(self, points) -> np.ndarray:
+        """Sensor-frame (``os_sensor``) points (..., 3) in metres, in the lidar frame (``os_lidar``)."""
+        p = np.asarray(points, dtype=np.float64)
+        rot, trans = self.lidar_to_sensor[:3, :3], self.lidar_to_sensor[:3, 3] / 1000.0
+        return (p - trans) @ rot          # the inverse of x_sensor = R x_lidar + t (R orthonormal)
+
     @property
     def beam_origin_mm(self) -> float:
         """n: the distance from the lidar origin to a beam's origin (mm)."""
@@ -92,7 +114,9 @@ class OusterMetadata:
             raise MetadataError(f"metadata is not JSON: {exc}") from None
         if not isinstance(d, dict):
             raise MetadataError("metadata JSON is not an object")
-        missing = [k for k in REQUIRED_FIELDS if _find(d, k) is None]
+        legacy_origin = _find(d, "beam_to_lidar_transform") is None and _find(d, LEGACY_BEAM_ORIGIN) is not None
+        missing = [k for k in REQUIRED_FIELDS if _find(d, k) is None
+                   and not (k == "beam_to_lidar_transform" and legacy_origin)]
         if missing:
             raise MetadataError(f"metadata lacks {', '.join(missing)}")
         mode = str(_find(d, "lidar_mode"))
@@ -121,7 +145,17 @@ class OusterMetadata:
         if not (len(alt) == len(az) == len(shift)) or len(alt) == 0:
             raise MetadataError(f"beam_altitude_angles ({len(alt)}), beam_azimuth_angles ({len(az)}) and "
                                 f"pixel_shift_by_row ({len(shift)}) must have one entry per beam")
-        b2l = array("beam_to_lidar_transform", (4, 4))
+        if legacy_origin:
+            n = array(LEGACY_BEAM_ORIGIN).ravel()
+            if n.size != 1:
+                raise MetadataError(f"{LEGACY_BEAM_ORIGIN} has {n.size} numbers, expected 1")
+            b2l = np.eye(4)
+            b2l[0, 3] = float(n[0])
+        else:
+            b2l = array("beam_to_lidar_transform", (4, 4))
+        columns = _find(d, "columns_per_frame")
+        if columns is not None and columns != width:
+            raise MetadataError(f"columns_per_frame {columns!r} disagrees with lidar_mode {mode!r}")
         l2s = (array("lidar_to_sensor_transform", (4, 4)) if _find(d, "lidar_to_sensor_transform") is not None
                else DEFAULT_LIDAR_TO_SENSOR.copy())
         return cls(alt, az, shift, width, b2l, l2s, mode)

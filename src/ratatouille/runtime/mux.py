@@ -401,3 +401,50 @@ class OverrideMux:
         cv = min(max(v, c.v_min), c.v_max)
         cw = min(max(omega, -c.omega_max), c.omega_max)
         return cv, cw, (cv != v or cw != omega)
+
+
+class EstopStream:
+    """The e-stop messages of every publisher, heard through several subscriptions, as one stream.
+
+    No single subscription hears every e-stop publisher: a transient-local one does not match a
+    volatile publisher (Clearpath's ``platform/emergency_stop``), a volatile one matches both
+    kinds but misses the message a latched publisher sent before it joined (an operator's
+    latched lock while the mux restarts), a reliable one does not match a best-effort publisher.
+    So the node subscribes thrice (transient local, volatile reliable, volatile best effort) and
+    feeds each message here with its publisher's source timestamp and sequence number:
+
+    * the same message heard a second time (same timestamp and sequence number) is dropped, so a
+      stale copy of a release can never be applied after the lock that followed it;
+    * a release older (source timestamp) than the newest message applied is dropped: a newer
+      message has spoken (a latched publisher's history can arrive after a live message);
+    * a lock is applied whenever it is new, older or not (the safe side: a stale lock stops the
+      robot until the next release).
+
+    ``source_ns`` 0 means the middleware gave no timestamp: the message is applied (no
+    de-duplication is possible, and dropping could lose a lock).
+    """
+
+    def __init__(self, memory: int = 256):
+        self._seen: dict = {}               # (source_ns, sequence) -> None, insertion-ordered
+        self._memory = int(memory)
+        self.newest_ns: int | None = None
+        self.duplicates = 0
+        self.stale_releases = 0
+
+    def accept(self, locked: bool, source_ns: int, sequence: int = 0) -> bool:
+        """Whether this message should be applied (see the class doc)."""
+        source_ns = int(source_ns or 0)
+        if source_ns <= 0:
+            return True
+        key = (source_ns, int(sequence or 0))
+        if key in self._seen:
+            self.duplicates += 1
+            return False
+        self._seen[key] = None
+        if len(self._seen) > self._memory:
+            self._seen.pop(next(iter(self._seen)))
+        if not locked and self.newest_ns is not None and source_ns < self.newest_ns:
+            self.stale_releases += 1
+            return False
+        self.newest_ns = source_ns if self.newest_ns is None else max(self.newest_ns, source_ns)
+        return True

@@ -16,6 +16,11 @@ the nodes::
         module: ratatouille_nodes.policy
         params: params/policy.yaml
 
+``namespace: NS`` (top level, or per node) starts nodes in a robot namespace (``-r
+__ns:=/NS``: relative topics such as ``platform/cmd_vel`` resolve under it); ``extends:
+OTHER.yaml`` takes the nodes of another stack file and adds (or, by name, replaces) this
+file's (the other file's ``use_sim_time`` and ``namespace`` are the defaults of this one).
+
 Each node runs as ``python -m MODULE --ros-args -r __node:=NAME --params-file
 FILE -p k:=v``, with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and one
 ``ROS_DOMAIN_ID`` for the whole stack. Its output is prefixed with ``[NAME]``.
@@ -53,9 +58,12 @@ class NodeSpec:
     use_sim_time: bool = False
     ends_stack: bool = False
     set: dict = field(default_factory=dict)
+    namespace: str = ""
 
     def command(self) -> list[str]:
         cmd = [sys.executable, "-m", self.module, "--ros-args", "-r", f"__node:={self.name}"]
+        if self.namespace.strip("/"):
+            cmd += ["-r", f"__ns:=/{self.namespace.strip('/')}"]
         if self.params:
             cmd += ["--params-file", str(resolve(self.params))]
         values = {"use_sim_time": self.use_sim_time, **self.set}
@@ -68,6 +76,8 @@ class NodeSpec:
 class StackSpec:
     name: str
     nodes: list[NodeSpec]
+    use_sim_time: bool = False      # the file's defaults for its nodes (what a file extending it inherits)
+    namespace: str = ""
 
 
 def resolve(path: str | Path) -> Path:
@@ -93,32 +103,44 @@ def load_stack(path: str | Path, overrides: dict | None = None) -> StackSpec:
     ValueError
         Naming the file and the problem (unknown node, missing module, bad key).
     """
-    path = resolve(path)
+    return _load(resolve(path), overrides, ())
+
+
+def _load(path: Path, overrides: dict | None, seen: tuple) -> StackSpec:
+    if path in seen:
+        raise ValueError(f"{path}: 'extends' loops back to itself")
     try:
         data = yaml.safe_load(path.read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise ValueError(f"{path}: cannot read stack file ({exc})") from exc
     if not isinstance(data, dict) or not isinstance(data.get("nodes"), dict) or not data["nodes"]:
         raise ValueError(f"{path}: a stack file needs a non-empty 'nodes' mapping")
-    default_sim = bool(data.get("use_sim_time", False))
-    nodes = []
+    unknown = set(data) - {"name", "use_sim_time", "namespace", "extends", "nodes"}
+    if unknown:
+        raise ValueError(f"{path}: unknown top-level keys {sorted(unknown)}")
+    base = _load(resolve(data["extends"]), None, seen + (path,)) if data.get("extends") else None
+    default_sim = bool(data.get("use_sim_time", base.use_sim_time if base else False))
+    default_ns = str(data.get("namespace", base.namespace if base else "") or "")
+    nodes = list(base.nodes) if base else []
     for name, spec in data["nodes"].items():
         spec = dict(spec or {})
         if "module" not in spec:
             raise ValueError(f"{path}: node {name!r} has no 'module'")
-        unknown = set(spec) - {"module", "params", "use_sim_time", "ends_stack", "set"}
+        unknown = set(spec) - {"module", "params", "use_sim_time", "ends_stack", "set", "namespace"}
         if unknown:
             raise ValueError(f"{path}: node {name!r} has unknown keys {sorted(unknown)}")
+        nodes = [n for n in nodes if n.name != name]
         nodes.append(NodeSpec(name=name, module=spec["module"], params=spec.get("params", ""),
                               use_sim_time=bool(spec.get("use_sim_time", default_sim)),
                               ends_stack=bool(spec.get("ends_stack", False)),
-                              set=copy.deepcopy(spec.get("set") or {})))
+                              set=copy.deepcopy(spec.get("set") or {}),
+                              namespace=str(spec.get("namespace", default_ns) or "")))
     for name, values in (overrides or {}).items():
         match = [n for n in nodes if n.name == name]
         if not match:
             raise ValueError(f"{path}: override for unknown node {name!r}")
         match[0].set.update(values)
-    return StackSpec(data.get("name", path.stem), nodes)
+    return StackSpec(data.get("name", path.stem), nodes, default_sim, default_ns)
 
 
 def parse_overrides(items: list[str]) -> dict:

@@ -17,11 +17,13 @@ from pathlib import Path
 
 import yaml
 
+from ratatouille.bags import names as bag_names
 from ratatouille.bags.extract import BagError
 from ratatouille.runtime.mux import MuxConfig
 from ratatouille.bags.replay import (COMMAND_TOPIC, MUX_INPUTS, ODOM_TOPIC, STATUS_TOPIC, CommandComparison,
                      OdometryComparison, autonomous_source, bag_topics, commands_of, compare_commands,
-                     compare_odometry, comparison_start, poses_of, read_messages, recorder_lag)
+                     compare_odometry, comparison_start, poses_of, read_messages, recorder_lag,
+                     resolve_replay_topics)
 
 OUTPUTS = (COMMAND_TOPIC, STATUS_TOPIC, ODOM_TOPIC)
 #: m over 1 s of motion. Equal commands may reach the platform up to the comparison window
@@ -92,23 +94,35 @@ def _mux_timeout(params_file: Path) -> float:
 
 def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | None = None,
                real_time_factor: float = 1.0, timing: str = "stamp", start_s: float = 0.0,
-               duration_s: float = 0.0, window: float | None = None, echo=None, timeout: float | None = None) -> ReplayReport:
+               duration_s: float = 0.0, window: float | None = None, echo=None, timeout: float | None = None,
+               names: bag_names.TopicNames = bag_names.TopicNames()) -> ReplayReport:
     """Replay ``bag`` against the stack, record its outputs under ``out``, compare.
+
+    ``names`` says how the bag names the roles (:mod:`ratatouille.bags.names`): the bag's topics
+    are played onto, and compared as, the stack's own names.
 
     Raises
     ------
     BagError
-        The bag cannot be read, has no mux output to compare with, or no autonomous source; or
-        the stack failed (the message names the node and the log directory).
+        The bag cannot be read, has no mux output to compare with (the message names the missing
+        role and lists the bag's topics), or no autonomous source; or the stack failed (the
+        message names the node and the log directory).
     """
     from ratatouille.stack.launch import Launcher, load_stack, resolve, stack_env
 
     bag = Path(bag)
-    topics = bag_topics(bag)
-    auto, stamped = autonomous_source(topics, bag)
+    available = bag_topics(bag)
+    roles = resolve_replay_topics(bag, names, required=())
+    rename = roles.rename()                      # bag topic -> the stack's name for its role
+    topics = {rename[t]: info for t, info in available.items() if t in rename}
+    try:
+        auto, stamped = autonomous_source(topics, bag)
+    except BagError as exc:
+        raise BagError(f"{exc} (give --topic mpc_command=NAME or policy_command=NAME); the bag has: "
+                       f"{', '.join(sorted(available)) or 'no topics'}") from None
     if topics.get(COMMAND_TOPIC, ("", 0))[1] == 0:
-        raise BagError(f"{bag}: no messages on {COMMAND_TOPIC}: nothing to compare the stack's commands with")
-    recorded = read_messages(bag, MUX_INPUTS + OUTPUTS)
+        resolve_replay_topics(bag, names)        # raises, naming the missing role and the bag's topics
+    recorded = read_messages(bag, rename)
     inputs = [m for m in recorded if m.topic in MUX_INPUTS]
     spec = load_stack(stack)
     mux_params = next(n for n in spec.nodes if n.name == "override_mux").params
@@ -130,7 +144,9 @@ def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | No
     wait_for = ["/clock:3", "joy:1", f"{auto}:1", f"{COMMAND_TOPIC}:2", f"{STATUS_TOPIC}:1", f"{ODOM_TOPIC}:1"]
     spec = load_stack(stack, {
         "bag_player": {"bag": str(bag.resolve()), "timing": timing, "real_time_factor": real_time_factor,
-                       "start_s": start_s, "duration_s": duration_s, "wait_for": wait_for},
+                       "start_s": start_s, "duration_s": duration_s, "wait_for": wait_for,
+                       "topics": [t if t == name else f"{t}:={name}" for t, name in rename.items()
+                                  if name in MUX_INPUTS]},
         "override_mux": {"autonomous_topic": auto, "autonomous_stamped": stamped},
         "fake_jackal": {"initial_pose": start_pose},
         "recorder": {"bag": str(replay_bag_dir.resolve())}})
@@ -167,7 +183,7 @@ def replay_main(args) -> int:
     try:
         report = replay_bag(args.bag, out, args.stack, args.domain, args.real_time_factor, args.timing,
                             args.start, args.duration, None if args.window is None else args.window / 1e3,
-                            echo=sys.stdout if args.verbose else None)
+                            echo=sys.stdout if args.verbose else None, names=bag_names.from_arguments(args))
     except (BagError, ValueError) as exc:
         print(f"ERROR {exc}", file=sys.stderr)
         return 1
@@ -191,4 +207,5 @@ def add_subcommand(sub) -> None:
                    "value this close in time (default: the recorder's longest lag in the bag + 10 ms, >= 50 ms)")
     p.add_argument("--domain", type=int, help="ROS_DOMAIN_ID (default: $ROS_DOMAIN_ID or a random one)")
     p.add_argument("--verbose", action="store_true", help="show the nodes' output")
+    bag_names.add_arguments(p)
     p.set_defaults(func=replay_main)
