@@ -57,17 +57,31 @@ def _chunk_xy(pose: np.ndarray, chunk: np.ndarray | None, dt: float) -> np.ndarr
     return np.vstack([pose[None, :2], rollout(pose, np.clip(chunk, [0, -1], [1, 1])[None], dt)[0, :, :2]])
 
 
+#: Human colours, by kind (the legend of every episode picture says the same).
+HUMAN_KINDS = {"standing": "tab:gray", "walking": "tab:orange", "aggressive walker": "tab:red"}
+
+
 def _setup(ax, ep: dict) -> None:
     path = ep["path"]
-    ax.plot(path[:, 0], path[:, 1], "k--", lw=0.8, label="path")
+    ax.plot(path[:, 0], path[:, 1], "k--", lw=0.8, label="taught path")
     ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
     ax.set_title(f"{ep['scenario']} seed {ep['seed']}: {ep['outcome']}", fontsize=9)
+    kinds = {_kind(ep, i) for i in range(len(ep["dynamic"]))}
+    for kind, colour in HUMAN_KINDS.items():
+        if kind in kinds:      # legend entries only for the kinds in this episode
+            ax.plot([], [], "o", color=colour, alpha=0.6, label=f"person: {kind}")
+
+
+def _kind(ep: dict, i: int) -> str:
+    if not ep["dynamic"][i]:
+        return "standing"
+    return "aggressive walker" if ep["aggressive"][i] else "walking"
 
 
 def _human_colour(ep: dict, i: int) -> str:
-    if not ep["dynamic"][i]:
-        return "tab:gray"
-    return "tab:red" if ep["aggressive"][i] else "tab:orange"
+    return HUMAN_KINDS[_kind(ep, i)]
 
 
 def trajectory_png(ep: dict, out: str | Path) -> Path:
@@ -118,6 +132,9 @@ def episode_gif(ep: dict, out: str | Path, fps: int = 8) -> Path:
     (trail,) = ax.plot([], [], color="tab:blue", lw=1.0)
     (chunk_line,) = ax.plot([], [], color="tab:purple", lw=2.0, marker="o", ms=2)
     label = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=8)
+    ax.plot([], [], color="tab:blue", lw=1.0, label="robot")
+    ax.plot([], [], color="tab:purple", lw=2.0, marker="o", ms=2, label="executed chunk")
+    ax.legend(loc="upper right", fontsize=6)
 
     def frame(k):
         robot.center = tuple(poses[k, :2])
