@@ -15,7 +15,9 @@ frame the images carry (ouster-ros stamps them ``os_lidar``, 180 degrees about z
 transformed into the lidar frame instead, so the label always names the frame they are in.
 
 Bad input never crashes the node and never produces output: a wrong encoding or size, images
-before any metadata, unparsable metadata, or an image whose partner never arrives (older than
+before any metadata, unparsable metadata or metadata outside the sane bounds
+(:data:`ratatouille.perception.ouster.LIDAR_COLUMNS`, ``LIDAR_RATES``, ``BEAM_COUNTS``, rows a
+multiple of the network stride: checked before anything is allocated for the size), or an image whose partner never arrives (older than
 `pair_window` behind the newest image) gets a clear error, rate-limited to one per
 `error_period` seconds per kind.
 
@@ -152,7 +154,9 @@ class DetectorNode(Node):
             # not a checkpoint, not a YOLOX one, or model_name does not fit it
             reason = (str(exc).splitlines()[0] if isinstance(exc, ValueError)
                       else f"not a loadable PyTorch checkpoint ({type(exc).__name__})")
-            raise ParameterError("checkpoint", f"{p.checkpoint}: {reason}") from exc
+            if not reason.startswith(str(p.checkpoint)):
+                reason = f"{p.checkpoint}: {reason}"
+            raise ParameterError("checkpoint", reason) from None
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
         self._last_error: dict[str, float] = {}
@@ -174,7 +178,7 @@ class DetectorNode(Node):
     def _on_metadata(self, msg: String) -> None:
         try:
             meta = self._metadata_cls.from_json(msg.data)
-        except self._metadata_error as exc:
+        except (self._metadata_error, TypeError, ValueError, OverflowError) as exc:
             self._error("metadata", f"bad sensor metadata on {self.p.metadata_topic}: {exc}; no detections "
                                     f"until valid metadata arrives")
             self.detector.clear_metadata()
@@ -186,7 +190,15 @@ class DetectorNode(Node):
             self.detector.clear_metadata()
             return
         t0 = time.monotonic()
-        self.detector.set_metadata(meta)    # traces and freezes the network for this image size
+        try:
+            self.detector.set_metadata(meta)    # traces and freezes the network for this image size
+        except (ValueError, RuntimeError, MemoryError) as exc:
+            # The parser's bounds should make this unreachable; input never ends the node.
+            first = (str(exc).splitlines() or [type(exc).__name__])[0]
+            self._error("metadata", f"sensor metadata for {meta.height} x {meta.width} images ({meta.lidar_mode}) "
+                                    f"could not be used: {first}; no detections")
+            self.detector.clear_metadata()
+            return
         self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode}); "
                                f"network ready for that size in {time.monotonic() - t0:.1f} s")
 

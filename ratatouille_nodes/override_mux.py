@@ -115,7 +115,10 @@ class OverrideMuxNode(Node):
     def _on_joy(self, msg: Joy) -> None:
         if not self.mux.joy(list(msg.axes), list(msg.buttons), node_now(self), self._stamp(msg)):
             self.get_logger().error(self.mux.last_event, throttle_duration_sec=self.throttle)
-        elif self.p.publish_on_input:
+            return
+        if self.mux.last_joy_stamp_note:      # reported only: the joystick is judged by receipt time
+            self.get_logger().warn(self.mux.last_joy_stamp_note, throttle_duration_sec=self.throttle)
+        if self.p.publish_on_input:
             self._on_timer()
 
     def _on_autonomous(self, msg) -> None:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import shutil
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -103,8 +104,13 @@ class RecorderParams:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} must be >= 0 (0 = never split), got {value}")
-        if not (math.isfinite(self.flush_period_s) and self.flush_period_s > 0):
-            raise ValueError(f"flush_period_s must be > 0 s, got {self.flush_period_s}")
+        if not (math.isfinite(self.flush_period_s) and 0 < self.flush_period_s <= MAX_FLUSH_PERIOD_S):
+            raise ValueError(f"flush_period_s must be in (0, {MAX_FLUSH_PERIOD_S:g}] s (what a SIGKILL can lose), "
+                             f"got {self.flush_period_s}")
+
+
+#: The longest flush period accepted (s): beyond it a crash loses more than a session's minute.
+MAX_FLUSH_PERIOD_S = 60.0
 
 
 class Recorder(Node):
@@ -147,15 +153,42 @@ class Recorder(Node):
         """Create the bag and subscribe (once the node's parameters are all accepted: a refused
         start leaves no bag behind)."""
         p = self.p
-        self.writer = BagWriter(self.bag, [TopicSpec(self.full[t.name], t.msgtype, t.qos, t.what) for t in self.specs],
-                                split_size=int(p.split_size_mb * 1e6),
-                                split_duration=p.split_duration_s, flush_period=p.flush_period_s,
-                                custom_data={"recorder": "ratatouille_nodes.recorder"})
-        for spec in self.specs:
-            self.create_subscription(self.classes[spec.name], spec.name, self._callback(spec.name),
-                                     QOS_BY_NAME[spec.qos], raw=True)
-        self.create_timer(p.flush_period_s, self._flush)
+        if self.bag.exists():
+            raise FileExistsError(f"{self.bag} exists already: not overwriting a bag")
+        # The bag folder is ours from here: a failure before the node is recording removes it
+        # (and the parents it made), so it cannot block the next start ("exists already").
+        made = [d for d in [self.bag, *self.bag.parents] if not d.exists()]
+        try:
+            self.writer = BagWriter(self.bag, [TopicSpec(self.full[t.name], t.msgtype, t.qos, t.what)
+                                               for t in self.specs],
+                                    split_size=int(p.split_size_mb * 1e6),
+                                    split_duration=p.split_duration_s, flush_period=p.flush_period_s,
+                                    custom_data={"recorder": "ratatouille_nodes.recorder"})
+            for spec in self.specs:
+                self.create_subscription(self.classes[spec.name], spec.name, self._callback(spec.name),
+                                         QOS_BY_NAME[spec.qos], raw=True)
+            self.create_timer(p.flush_period_s, self._flush)
+        except BaseException:
+            self._remove_unstarted(made)
+            raise
         self.get_logger().info(f"recording {len(self.specs)} topics to {self.bag.resolve()}")
+
+    def _remove_unstarted(self, made: list) -> None:
+        """Close and delete a bag that never recorded (the folders in ``made`` were created for it)."""
+        writer, self.writer = self.writer, None
+        self._closed = True
+        if writer is not None:
+            try:
+                writer.close()
+            except Exception:  # noqa: BLE001 - it is being deleted anyway
+                pass
+        if made and made[0].exists():
+            shutil.rmtree(made[0], ignore_errors=True)
+        for d in made[1:]:
+            try:
+                d.rmdir()               # only while empty: never another's files
+            except OSError:
+                break
 
     def _learn_qos(self, full: str) -> None:
         """Ask the graph for ``full``'s publishers' offers (kept once some publisher is seen)."""
@@ -237,6 +270,11 @@ def record(node: Recorder) -> int:
         node.start()
     except OSError as exc:              # created since __init__ looked, or not writable
         node.exit_code = refuse(node.get_name(), f"bag: {exc}")
+        return node.exit_code
+    except Exception as exc:  # noqa: BLE001 - the bag it made is gone (start()); one line, exit 2
+        first = (str(exc).splitlines() or [type(exc).__name__])[0]
+        node.exit_code = refuse(node.get_name(), f"bag: could not start recording ({type(exc).__name__}: "
+                                                 f"{first}); {node.bag} removed")
         return node.exit_code
     executor = SingleThreadedExecutor()
     executor.add_node(node)

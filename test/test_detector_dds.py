@@ -167,3 +167,32 @@ def test_every_scan_published_back_to_back_is_detected(tmp_path, frame):
         probe.spin_until(lambda: len(out) >= scans, 3.0)
         detected = sorted({m.header.stamp.sec for m in out})
         assert len(detected) >= scans - 1, (detected, proc.log()[-2000:])
+
+
+@pytest.mark.skipif(not MODEL.exists(), reason="needs the shipped detector model")
+def test_detector_node_lives_through_absurd_lidar_modes(tmp_path, frame):
+    """lidar_mode "0x10" (once a torch conv error), "-1024x10" (negative dimensions) and
+    "1048576x10" (a 1 GiB allocation) each get one clear logged line; the node lives and detects
+    once good metadata comes back."""
+    meta, f = frame
+    with detector_io(tmp_path, error_period=0.0) as (proc, probe, out, meta_pub, refl_pub, rng_pub):
+        for k, mode in enumerate(["0x10", "-1024x10", "1048576x10"]):
+            bad = json.loads(meta.to_json())
+            bad["lidar_mode"] = mode
+            meta_pub.publish(String(data=json.dumps(bad)))
+            assert probe.spin_until(lambda: f"lidar_mode '{mode}'" in proc.log() or not proc.alive(), 20.0), \
+                proc.log()[-3000:]
+            assert proc.alive(), proc.log()[-3000:]
+            refl_pub.publish(_image(f.reflec, 100 + k))
+            rng_pub.publish(_image(f.range, 100 + k))
+            probe.spin_for(0.5)
+        assert not out and proc.alive()
+        assert "Traceback" not in proc.log(), proc.log()[-3000:]
+        meta_pub.publish(String(data=meta.to_json()))
+        assert probe.spin_until(lambda: "sensor metadata: 128 beams x 1024" in proc.log(), START_TIMEOUT), proc.log()
+        for sec in range(200, 206):
+            refl_pub.publish(_image(f.reflec, sec))
+            rng_pub.publish(_image(f.range, sec))
+            if probe.spin_until(lambda: len(out) > 0, 1.0):
+                break
+        assert out and len(out[-1].detections) == 2

@@ -186,8 +186,10 @@ def test_out_of_order_and_stale_stamps():
     assert mux.output(10.05).v == 0.5
     assert not mux.autonomous(0.9, 0.0, now=10.1, stamp=9.0)     # stale on arrival
     assert mux.autonomous(0.7, 0.0, now=10.1, stamp=0.0)         # unstamped: accepted
-    assert mux.autonomous(0.6, 0.0, now=10.1, stamp=12.0)        # another clock, ahead: accepted
-    assert mux.autonomous(0.4, 0.0, now=10.2, stamp=10.15)       # source clock was reset vs last 12.0
+    assert mux.autonomous(0.6, 0.0, now=10.1, stamp=10.9)        # another clock, ahead within tolerance
+    assert not mux.autonomous(0.6, 0.0, now=10.1, stamp=12.0)    # ahead beyond the 1 s tolerance: dropped
+    assert "in the future" in mux.last_event
+    assert mux.autonomous(0.4, 0.0, now=10.2, stamp=10.15)       # source clock was reset vs last 10.9
     assert mux.output(10.2).v == 0.4
 
 
@@ -256,8 +258,10 @@ def test_randomised_inputs_never_nan_over_limit_or_stale():
                     if mux.autonomous(_garbage(rng), _garbage(rng), now=t, stamp=stamp):
                         last_auto = t
                 elif e < 0.95:
-                    locked = bool(rng.random() < 0.5)
+                    was_locked, locked = locked, bool(rng.random() < 0.5)
                     mux.estop(locked, now=t)
+                    if was_locked and not locked:
+                        last_joy = last_auto = None     # a release: nothing older resumes
             out = mux.output(t)
             assert math.isfinite(out.v) and math.isfinite(out.omega)
             assert cfg.v_min <= out.v <= cfg.v_max and -cfg.omega_max <= out.omega <= cfg.omega_max
@@ -319,3 +323,81 @@ def test_estop_stream_memory_is_bounded():
     for i in range(1, 100):
         assert s.accept(True, i, i)
     assert len(s._seen) == 8 and not s.accept(True, 99, 99)
+
+
+def test_deadman_wins_with_a_lagging_joystick_clock():
+    """Stamps 5 s old (a joystick laptop whose clock lags): the joystick is judged by receipt
+    time, so the expert takes over at every output; the stamp is only reported."""
+    mux = OverrideMux()
+    wins = 0
+    for k in range(40):
+        t = 100.0 + 0.05 * k
+        assert mux.autonomous(0.9, 0.5, now=t, stamp=t)
+        assert mux.joy(*joy_msg(lin=-0.2, ang=0.3), now=t, stamp=t - 5.0)
+        assert "5.000 s old" in mux.last_joy_stamp_note
+        out = mux.output(t)
+        wins += out.active_source == "joystick" and out.expert_override
+    assert wins == 40
+    assert any("judged by receipt time" in e for e in out.events)
+    # out-of-order, future and non-finite joystick stamps are accepted too (reported)
+    assert mux.joy(*joy_msg(lin=0.2), now=102.1, stamp=1e9)
+    assert "in the future" in mux.last_joy_stamp_note
+    assert mux.joy(*joy_msg(lin=0.2), now=102.1, stamp=float("nan"))
+    assert mux.output(102.1).active_source == "joystick"
+    # and the joystick still times out by receipt time
+    assert mux.output(102.1 + 0.6).active_source == "none"
+
+
+def test_autonomous_stamps_far_in_the_future_are_dropped():
+    mux = OverrideMux()
+    for ahead in (1e6, 5.0, 1.01):
+        assert not mux.autonomous(0.5, 0.0, now=10.0, stamp=10.0 + ahead)
+        assert "in the future" in mux.last_event
+    assert mux.output(10.0).active_source == "none"
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=10.9)      # within the tolerance
+    assert mux.output(10.0).active_source == "autonomous"
+    strict = OverrideMux(MuxConfig(future_stamp_tolerance=0.1))
+    assert not strict.autonomous(0.5, 0.0, now=10.0, stamp=10.2)
+    with pytest.raises(ValueError, match="future_stamp_tolerance"):
+        MuxConfig(future_stamp_tolerance=0.0)
+
+
+@pytest.mark.parametrize("source", ["joystick", "autonomous"])
+def test_estop_release_moves_nothing_until_a_new_message(source):
+    """Commands received while locked (or before the lock) are not resumed after the release."""
+    def send(mux, t):
+        if source == "joystick":
+            return mux.joy(*joy_msg(lin=0.8), now=t)
+        return mux.autonomous(0.8, 0.0, now=t)
+
+    mux = OverrideMux()
+    assert send(mux, 0.0)
+    assert mux.output(0.0).active_source == source
+    mux.estop(True, now=0.05)
+    for k in range(5):                         # the source insists while locked
+        send(mux, 0.1 + 0.05 * k)
+        assert mux.output(0.1 + 0.05 * k).estop
+    mux.estop(False, now=0.4)
+    moving = [mux.output(0.4 + 0.02 * k) for k in range(10)]   # within the 0.5 s timeout of the last command
+    assert [o.v for o in moving] == [0.0] * 10
+    assert all(o.active_source == "none" and not o.estop for o in moving)
+    assert "nothing new since the e-stop release" in moving[0].reason
+    assert send(mux, 0.65)                     # a new message after the release drives
+    out = mux.output(0.65)
+    assert out.active_source == source and out.v > 0.0
+
+
+def test_heartbeat_resuming_is_a_release():
+    hb = OverrideMux(MuxConfig(estop_timeout=0.5))
+    hb.estop(False, now=0.0)
+    hb.autonomous(0.5, 0.0, now=0.1)
+    assert hb.output(0.1).active_source == "autonomous"
+    hb.autonomous(0.5, 0.0, now=0.7)           # heartbeat missing: locked, this one is not resumed
+    assert hb.output(0.7).estop
+    hb.estop(False, now=0.8)                   # the heartbeat resumes
+    assert hb.output(0.8).active_source == "none"
+    hb.autonomous(0.5, 0.0, now=0.85)
+    assert hb.output(0.85).active_source == "autonomous"
+    # a repeated release while unlocked is no release: fresh commands keep driving
+    hb.estop(False, now=0.9)
+    assert hb.output(0.9).active_source == "autonomous"

@@ -224,6 +224,26 @@ def test_mux_estop_lock_holds(setups):
     d.settle_silent()
 
 
+def test_mux_estop_release_resumes_no_command_received_while_locked(setups):
+    """A joystick command sent while locked, then the release: the mux stays at zero until a
+    source sends a new message (it once resumed the locked-time command for 5 outputs)."""
+    d = MuxDriver(setups["mux"])
+    d.wait_started()
+    d.settle_silent()
+    d.estop_pub.publish(Bool(data=True))
+    assert d.wait_status(lambda m: m.estop), d.s.logs()
+    d.drive(0.15, joy_msg=joy(lin=1.0))          # held while locked: fresh when the release comes
+    d.estop_pub.publish(Bool(data=False))
+    assert d.wait_status(lambda m: not m.estop, timeout=5.0), d.s.logs()
+    start = len(d.status)
+    d.s.probe.spin_for(0.3)                        # within the joystick's 0.5 s timeout
+    after = d.status[start:]
+    assert after and all(m.command.linear.x == 0.0 and m.active_source == "none" for m in after), \
+        [(m.active_source, m.reason) for m in after]
+    assert d.wait_status(lambda m: m.active_source == "joystick", joy_msg=joy(lin=1.0)), d.s.logs()
+    d.settle_silent()
+
+
 def test_mux_garbage_never_nan_over_limit_or_stale(setups):
     d = MuxDriver(setups["mux"])
     d.wait_started()

@@ -165,3 +165,19 @@ def test_every_yaml_key_is_a_parameter_of_its_node(yaml_file):
         keys |= _flat(section.get("ros__parameters") or {})
     unknown = keys - _declared(module)
     assert not unknown, f"{yaml_file.name}: {sorted(unknown)} are not parameters of ratatouille_nodes.{module}"
+
+
+def test_detector_refuses_an_unsafe_checkpoint_in_one_line(tmp_path):
+    """A pickle that would run code, given as the detector's checkpoint: one line saying it is
+    not a safe checkpoint and why, never torch's advice on loading it unsafely."""
+    import os
+    import torch
+
+    class Evil:
+        def __reduce__(self):
+            return (os.system, ("echo pwned",))
+    evil = tmp_path / "evil.pth"
+    torch.save({"model": Evil()}, evil)
+    line = _refusal(_start("detector", f"checkpoint:={evil}"))
+    assert line.startswith(f"detector: refusing to start: checkpoint: {evil}: not a safe checkpoint: it pickles "), line
+    assert "weights_only" not in line and "two options" not in line

@@ -182,6 +182,61 @@ def test_state_node_state_equals_the_core_library(setups):
     assert "no state published: robot pose is stale" in proc.log()
 
 
+def test_state_node_never_publishes_a_non_finite_state(setups):
+    """Poses, path points and tracks near float32 overflow (once 18 states with inf / NaN): the
+    node publishes no state for them, logs why, lives, and publishes finite states again after."""
+    proc, probe = setups["procs"]["state"], setups["probes"]["state"]
+    n = probe.node
+    path_pub = n.create_publisher(PathMsg, "/vtr/loc_path", LATCHED_QOS)
+    odom_pub = n.create_publisher(Odometry, "/vtr/odometry", SENSOR_QOS)
+    tracks_pub = n.create_publisher(TrackedHumanArray, "/ratatouille/tracks", RELIABLE_QOS)
+    states = probe.listen(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    _wait_matched(probe, [path_pub, odom_pub, tracks_pub], proc)
+    huge = 0.9 * float(np.finfo(np.float32).max)
+
+    def path_msg(scale):
+        msg = PathMsg()
+        msg.header.frame_id = "world"
+        for x, y in straight_path(12.0).points:
+            ps = PoseStamped()
+            ps.pose.position.x, ps.pose.position.y = float(x) * scale, float(y)
+            msg.poses.append(ps)
+        return msg
+
+    def send(x, human_x):
+        arr = TrackedHumanArray()
+        arr.header.stamp, arr.header.frame_id = n.get_clock().now().to_msg(), "world"
+        h = TrackedHuman()
+        h.id, h.position.x, h.position.y = 1, float(human_x), 0.5
+        arr.humans.append(h)
+        tracks_pub.publish(arr)
+        odom = Odometry()
+        odom.header.stamp, odom.header.frame_id = n.get_clock().now().to_msg(), "world"
+        odom.pose.pose.position.x = float(x)
+        set_yaw(odom.pose.pose.orientation, 0.0)
+        odom_pub.publish(odom)
+        probe.spin_for(0.1)
+
+    path_pub.publish(path_msg(1.0))
+    for x, human_x in [(huge, 2.0), (-huge, huge), (0.5, huge), (0.5, -huge)] * 4:
+        send(x, human_x)
+    path_pub.publish(path_msg(huge / 12.0))          # path points near overflow
+    for _ in range(8):
+        send(0.5, 2.0)
+    bad = len(states)
+    path_pub.publish(path_msg(1.0))
+    for _ in range(30):
+        send(0.5, 2.0)
+        if len(states) > bad + 2:
+            break
+    assert proc.alive(), proc.log()[-3000:]
+    assert "state refused" in proc.log(), proc.log()[-3000:]
+    non_finite = [m for m in states if not all(np.all(np.isfinite(np.asarray(a, dtype=np.float64)))
+                                               for a in (m.path, m.robot_history, m.command_history, m.humans))]
+    assert non_finite == []
+    assert len(states) > bad, "no state after the inputs became sane again"
+
+
 # ---------------------------------------------------------------------------- policy node
 def _state_msg(probe: Probe, seed: int, age: float = 0.0, human_x: float = 6.0,
                human_y: float | None = None) -> tuple[PolicyStateMsg, object]:

@@ -235,3 +235,39 @@ def test_current_layout_projection_is_the_documented_formula():
     np.testing.assert_allclose(proj.points(np.full((h, w), r)), sensor, rtol=0, atol=1e-12)
     # and back: sensor_to_lidar undoes lidar_to_sensor_transform (os_sensor -> os_lidar)
     np.testing.assert_allclose(meta.sensor_to_lidar(sensor), lidar, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("mode, reason", [
+    ("0x10", "0 columns"), ("-1024x10", "-1024 columns"), ("1048576x10", "1048576 columns"),
+    ("1024x15", "15 Hz"), ("1024x0", "0 Hz"), ("1024", "not COLUMNSxRATE"), ("1024x10x2", "not COLUMNSxRATE"),
+    ("x10", "not COLUMNSxRATE")])
+def test_lidar_mode_outside_the_sane_bounds_is_refused(mode, reason):
+    """Metadata that would size the images (and the network) absurdly is refused by the parser,
+    before a projection or a network is made for it."""
+    d = json.loads(synthetic_os0_128(1024).to_json())
+    d["lidar_mode"] = mode
+    with pytest.raises(MetadataError, match=reason):
+        OusterMetadata.from_json(json.dumps(d))
+
+
+@pytest.mark.parametrize("mode", ["512x10", "512x20", "1024x10", "1024x20", "2048x10"])
+def test_lidar_modes_within_the_bounds_parse(mode):
+    d = json.loads(synthetic_os0_128(int(mode.split("x")[0])).to_json())
+    d["lidar_mode"] = mode
+    assert OusterMetadata.from_json(json.dumps(d)).width == int(mode.split("x")[0])
+
+
+def test_beam_counts_and_shifts_outside_the_bounds_are_refused():
+    d = json.loads(synthetic_os0_128(1024).to_json())
+    big = {k: d[k] * 8 for k in ("beam_altitude_angles", "beam_azimuth_angles", "pixel_shift_by_row")}  # 1024 beams
+    with pytest.raises(MetadataError, match="1024 beams"):
+        OusterMetadata.from_json(json.dumps({**d, **big}))
+    few = {k: d[k][:20] for k in big}
+    with pytest.raises(MetadataError, match="20 beams"):
+        OusterMetadata.from_json(json.dumps({**d, **few}))
+    shifted = dict(d, pixel_shift_by_row=[5000] * 128)
+    with pytest.raises(MetadataError, match="pixel_shift_by_row has shifts of 5000"):
+        OusterMetadata.from_json(json.dumps(shifted))
+    huge = dict(d, pixel_shift_by_row=[10 ** 30] * 128)
+    with pytest.raises(MetadataError, match="pixel_shift_by_row is not numeric"):
+        OusterMetadata.from_json(json.dumps(huge))

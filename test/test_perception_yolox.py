@@ -123,3 +123,43 @@ def _simota_and_fit():
         opt.step()
         first = first if first is not None else float(loss["total"].detach())
     assert float(loss["total"].detach()) < first
+
+
+def _evil_pth(path):
+    import os
+
+    class Evil:
+        def __reduce__(self):
+            return (os.system, ("echo pwned",))
+    torch.save({"model": Evil()}, path)
+    return path
+
+
+def _one_line_safe_refusal(text):
+    assert "\n" not in text and "not a safe checkpoint" in text, text
+    for advice in ("weights_only", "two options", "add_safe_globals", "trust"):
+        assert advice not in text, text
+
+
+def test_detector_checkpoint_refusals_are_one_line(tmp_path):
+    from ratatouille.policy.checkpoint import CheckpointError
+    with pytest.raises(CheckpointError, match="it pickles (posix|nt).system") as err:
+        load_checkpoint(_evil_pth(tmp_path / "evil.pth"))
+    _one_line_safe_refusal(str(err.value))
+    (tmp_path / "junk.pth").write_bytes(b"\x00" * 64)
+    with pytest.raises(CheckpointError) as err:
+        load_checkpoint(tmp_path / "junk.pth")
+    _one_line_safe_refusal(str(err.value))
+    with pytest.raises(CheckpointError, match="no such checkpoint file"):
+        load_checkpoint(tmp_path / "missing.pth")
+
+
+def test_train_detector_init_refuses_an_unsafe_checkpoint_in_one_line(tmp_path, caplog):
+    """`train-detector --init` with a pickle: exit 2 and one line, before any frame is made."""
+    from ratatouille.cli import main
+    evil = _evil_pth(tmp_path / "evil.pth")
+    code = main(["train-detector", "--out", str(tmp_path / "out"), "--init", str(evil), "--no-progress"])
+    assert code == 2
+    errors = [r.getMessage() for r in caplog.records if r.levelname == "ERROR"]
+    assert len(errors) == 1, errors
+    _one_line_safe_refusal(errors[0])

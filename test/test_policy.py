@@ -201,8 +201,43 @@ def test_checkpoint_refuses_arbitrary_pickles(tmp_path):
         def __reduce__(self):
             return (print, ("pwned",))
     torch.save({"format": "ratatouille-policy", "version": 1, "x": Evil()}, tmp_path / "e.pt")
-    with pytest.raises(CheckpointError, match="not a loadable checkpoint"):
+    with pytest.raises(CheckpointError, match="e.pt: not a safe checkpoint: it pickles (builtins.)?print") as err:
         load_policy(tmp_path / "e.pt")
+    _one_line_no_unsafe_advice(str(err.value))
+
+
+def _one_line_no_unsafe_advice(text):
+    assert "\n" not in text, text
+    for advice in ("weights_only", "two options", "add_safe_globals", "trust", "Weights only load failed"):
+        assert advice not in text, text
+
+
+@pytest.mark.parametrize("kind", ["os_system", "class", "truncated", "junk"])
+def test_checkpoint_refusals_are_one_line(tmp_path, kind):
+    """Whatever is wrong with the file, the refusal is one line saying it is not a safe
+    checkpoint and why (once torch's multi-line advice on loading it unsafely)."""
+    import os
+    f = tmp_path / "p.pt"
+
+    class Evil:
+        def __reduce__(self):
+            return (os.system, ("echo pwned",))
+    if kind == "os_system":
+        torch.save({"format": "ratatouille-policy", "version": 1, "x": Evil()}, f)
+        why = "it pickles posix.system|it pickles nt.system"
+    elif kind == "class":
+        torch.save({"format": "ratatouille-policy", "version": 1, "x": PolicyConfig()}, f)
+        why = "it pickles ratatouille.policy.config.PolicyConfig"
+    elif kind == "truncated":
+        save_policy(f, make())
+        f.write_bytes(f.read_bytes()[:300])
+        why = "the file is truncated or corrupted"
+    else:
+        f.write_bytes(b"hello world")
+        why = "not a PyTorch checkpoint"
+    with pytest.raises(CheckpointError, match=f"p.pt: not a safe checkpoint: ({why})") as err:
+        load_policy(f)
+    _one_line_no_unsafe_advice(str(err.value))
 
 
 def test_predict_rejects_malformed_state():

@@ -126,3 +126,61 @@ def test_bad_values_are_rejected_at_the_door():
     asm.set_path(straight_path())
     r = asm.assemble(0.0)
     assert r.ok and list(r.inputs.human_tracks) == [2]
+
+
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def _ready(asm, t, pose=(0.0, 0.0, 0.0), tracks=None, cmd=(0.3, 0.0)):
+    asm.update_pose(t, pose)
+    asm.update_command(t, *cmd)
+    asm.update_tracks(t, {1: (2.0, 0.5)} if tracks is None else tracks)
+    return asm.assemble(t)
+
+
+@pytest.mark.parametrize("case, reason", [
+    ("pose", "robot_poses reach"), ("track", "human track's points reach"), ("path", "path points reach"),
+    ("command", "command_history reach"), ("far_human", "humans\\[0\\] reach"),
+    ("far_path", "path positions reach")])
+def test_huge_coordinates_give_no_state_with_a_reason_never_inf_or_nan(case, reason):
+    """Poses, path points, tracks or commands near float32 overflow: the tick refuses the state
+    with a reason naming the field (once they published states with inf / NaN)."""
+    path = straight_path(20.0)
+    pose, tracks, cmd = (0.0, 0.0, 0.0), None, (0.3, 0.0)
+    if case == "pose":
+        pose = (0.9 * _FLOAT32_MAX, -0.9 * _FLOAT32_MAX, 0.0)
+    elif case == "track":
+        tracks = {1: (2.0, 0.5), 2: (0.99 * _FLOAT32_MAX, 1.0)}
+    elif case == "path":
+        from ratatouille.core.paths import PathPolyline
+        path = PathPolyline(np.array([[0.0, 0.0], [1.0, 0.0], [0.5 * _FLOAT32_MAX, 0.5 * _FLOAT32_MAX]]))
+    elif case == "command":
+        cmd = (1e39, 0.0)
+    elif case == "far_human":
+        tracks = {1: (5e3, 0.0)}        # within the world limit, beyond the robot-frame one
+    elif case == "far_path":
+        pose = (0.0, 5e3, 0.0)          # 5 km off the taught path
+    asm = StateAssembler()
+    asm.set_path(path)
+    got = _ready(asm, 0.0, pose, tracks, cmd)
+    assert not got.ok and got.state is None
+    assert got.reason.startswith("state refused:") and __import__("re").search(reason, got.reason), got.reason
+    # the same assembler builds a good state again once the inputs are sane
+    asm.set_path(straight_path(20.0))
+    good = _ready(asm, DT)
+    assert good.ok, good.reason
+    for f in ("path", "robot_history", "command_history", "humans"):
+        assert np.all(np.isfinite(getattr(good.state, f))), f
+
+
+def test_check_state_range_names_the_field():
+    from ratatouille.core.state import POSITION_LIMIT, StateConfig, check_state_range, empty_state
+    s = empty_state(StateConfig())
+    check_state_range(s)
+    s.path[3, 0] = np.float32(np.inf)
+    with pytest.raises(ValueError, match="path positions contain NaN or inf"):
+        check_state_range(s)
+    s = empty_state(StateConfig())
+    s.robot_history[0, 1] = 2 * POSITION_LIMIT
+    with pytest.raises(ValueError, match="robot_history reach 2e\\+03"):
+        check_state_range(s)

@@ -35,6 +35,17 @@ from .paths import PathPolyline
 #: action step. The one place it is written; every config takes its default from here.
 CONTROL_PERIOD = 0.25
 
+#: The documented range of every number in a state (what :func:`check_state_range` enforces, and
+#: what the state node publishes): world-frame inputs (poses, track points, path points) within
+#: WORLD_LIMIT m of the world origin -- beyond it float64 keeps too little precision for
+#: centimetres and float32 overflows; robot-frame positions (path nodes, robot and human
+#: histories) within POSITION_LIMIT m of the robot (far beyond any sensor's range or a sane
+#: localisation error); path headings as (cos, sin) in [-1, 1]; executed commands within
+#: COMMAND_LIMIT (m/s, rad/s); all finite.
+WORLD_LIMIT = 1.0e6
+POSITION_LIMIT = 1.0e3
+COMMAND_LIMIT = 100.0
+
 if TYPE_CHECKING:  # torch is imported where batches are built, so ROS nodes start without it
     import torch
 
@@ -152,6 +163,40 @@ def path_segment(path: PathPolyline, pose: np.ndarray, config: StateConfig,
     return nodes, s
 
 
+def _largest(arr: np.ndarray) -> float:
+    a = np.abs(np.asarray(arr, dtype=np.float64))
+    return float(a.max()) if a.size else 0.0
+
+
+def check_state_range(state: PolicyState) -> None:
+    """Raise ``ValueError`` naming the first field of ``state`` outside the documented range
+    (:data:`POSITION_LIMIT`, :data:`COMMAND_LIMIT`, unit headings, finite everywhere)."""
+    t = state.robot_history.shape[0]
+    checks = [("path positions", state.path[:, :2], POSITION_LIMIT, "m from the robot"),
+              ("path headings", state.path[:, 2:], 1.0, "(cos, sin)"),
+              ("robot_history", state.robot_history[: state.robot_len], POSITION_LIMIT, "m from the robot"),
+              ("command_history", state.command_history[: state.command_len], COMMAND_LIMIT, "m/s or rad/s")]
+    checks += [(f"humans[{i}]", state.humans[i, : int(n)], POSITION_LIMIT, "m from the robot")
+               for i, n in enumerate(np.asarray(state.human_len)[: state.humans.shape[0]]) if 0 < n <= t]
+    for name, arr, limit, unit in checks:
+        arr = np.asarray(arr)
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"state {name} contain NaN or inf")
+        if _largest(arr) > limit * (1 + 1e-6):
+            raise ValueError(f"state {name} reach {_largest(arr):.3g}, beyond the documented {limit:g} {unit}")
+    for name, arr in (("path", state.path), ("robot_history", state.robot_history),
+                      ("command_history", state.command_history), ("humans", state.humans)):
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"state {name} contain NaN or inf")
+
+
+def _check_world(name: str, xy: np.ndarray) -> None:
+    big = _largest(xy)
+    if big > WORLD_LIMIT:
+        raise ValueError(f"{name} reach {big:.3g} m from the world origin, beyond the documented "
+                         f"{WORLD_LIMIT:g} m")
+
+
 def build_state(
     robot_poses: np.ndarray,
     human_tracks: Sequence[np.ndarray],
@@ -187,12 +232,15 @@ def build_state(
     Raises
     ------
     ValueError
-        If an input has the wrong shape or contains NaN/inf.
+        If an input has the wrong shape, contains NaN/inf or lies beyond :data:`WORLD_LIMIT`, or
+        the state would leave the documented range (:func:`check_state_range`).
     """
     t = config.history_steps
     poses = np.asarray(robot_poses, dtype=np.float64).reshape(-1, 3)
     if len(poses) == 0 or not np.all(np.isfinite(poses)):
         raise ValueError("robot_poses must be a non-empty (L, 3) array of finite values")
+    _check_world("robot_poses", poses[:, :2])
+    _check_world("path points", path.points)
     pose = poses[-1]
     nodes, s = path_segment(path, pose, config, s_hint)
     robot_hist, robot_len = _left_aligned(world_to_robot(poses[:, :2], pose), t)
@@ -200,6 +248,9 @@ def build_state(
     cmds = np.asarray(commands, dtype=np.float64).reshape(-1, 2)
     if not np.all(np.isfinite(cmds)):
         raise ValueError("commands contain NaN or inf")
+    if _largest(cmds) > COMMAND_LIMIT:
+        raise ValueError(f"command_history reach {_largest(cmds):.3g}, beyond the documented "
+                         f"{COMMAND_LIMIT:g} m/s or rad/s")
     cmd_hist, cmd_len = _left_aligned(cmds, t)
 
     rows, lens = [], []
@@ -209,12 +260,14 @@ def build_state(
             continue
         if not np.all(np.isfinite(track)):
             raise ValueError("a human track contains NaN or inf")
+        _check_world("a human track's points", track)
         h, n = _left_aligned(world_to_robot(track, pose), t)
         rows.append(h)
         lens.append(n)
     humans = np.stack(rows) if rows else np.zeros((0, t, 2), dtype=np.float32)
     state = PolicyState(nodes, robot_hist, robot_len, cmd_hist, cmd_len,
                         humans.astype(np.float32), np.asarray(lens, dtype=np.int64))
+    check_state_range(state)
     return state, s
 
 

@@ -25,6 +25,11 @@ Sampling rules (where the issue is silent):
 * Ticks: a tick more than 1.5 ``dt`` after the previous one (a stall) clears every history; a
   tick before the previous one (time went backwards, e.g. a simulator reset) clears everything,
   including the path progress hint.
+* Range: a state whose inputs or numbers leave the documented range
+  (:func:`ratatouille.core.state.check_state_range`: world coordinates within ``WORLD_LIMIT``,
+  robot-frame positions within ``POSITION_LIMIT``, commands within ``COMMAND_LIMIT``, all
+  finite) is refused: the tick returns no state, the reason names the field, and every history
+  is cleared (the bad sample would otherwise linger in the next ``history_steps`` states).
 * Path progress: the arc length returned by the builder is passed back as ``s_hint`` at the next
   tick and reset when a new path arrives.
 """
@@ -152,7 +157,8 @@ class StateAssembler:
         -------
         Assembly
             ``state`` is None, with ``reason`` saying why, when the pose is missing or stale,
-            the tracks are stale (with ``require_tracks``), or there is no path.
+            the tracks are stale (with ``require_tracks``), there is no path, or the state
+            would leave the documented range.
         """
         c = self.config
         dt = c.state.dt
@@ -200,7 +206,11 @@ class StateAssembler:
             commands=np.array(self._commands).reshape(-1, 2),
             s_hint=self._s,
         )
-        state, s = build_state(inputs.robot_poses, list(inputs.human_tracks.values()), self._path,
-                               inputs.commands, c.state, s_hint=inputs.s_hint)
+        try:
+            state, s = build_state(inputs.robot_poses, list(inputs.human_tracks.values()), self._path,
+                                   inputs.commands, c.state, s_hint=inputs.s_hint)
+        except ValueError as exc:         # inputs beyond the documented range: no state, say why
+            self.clear_history(progress=True)     # and none of them lingers in later states
+            return Assembly(None, f"state refused: {exc}", inputs)
         self._s = s
         return Assembly(state, "", inputs, s)

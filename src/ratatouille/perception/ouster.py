@@ -47,10 +47,35 @@ REQUIRED_FIELDS = ("beam_altitude_angles", "beam_azimuth_angles", "pixel_shift_b
                    "beam_to_lidar_transform", "lidar_mode")
 #: Legacy firmware (before 2.5): the beam-origin radius instead of ``beam_to_lidar_transform``.
 LEGACY_BEAM_ORIGIN = "lidar_origin_to_beam_origin_mm"
+#: Sane bounds, checked before anything is allocated for an image size: Ouster's columns per
+#: frame and frame rates (``lidar_mode`` COLUMNSxRATE), and its beam counts (rows). Metadata
+#: outside them ("0x10", "-1024x10", "1048576x10", 1000 beams) is refused with a MetadataError.
+LIDAR_COLUMNS = (512, 1024, 2048)
+LIDAR_RATES = (10, 20)
+BEAM_COUNTS = (16, 32, 64, 128)
 
 
 class MetadataError(ValueError):
     """Metadata that cannot describe the images: names the field and the problem."""
+
+
+def parse_lidar_mode(mode: str) -> tuple[int, int]:
+    """``"1024x10"`` -> (1024, 10); MetadataError unless the columns are in :data:`LIDAR_COLUMNS`
+    and the rate in :data:`LIDAR_RATES`."""
+    parts = str(mode).split("x")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        width, rate = int(parts[0]), int(parts[1])
+    except ValueError:
+        raise MetadataError(f"lidar_mode {mode!r} is not COLUMNSxRATE (e.g. '1024x10')") from None
+    if width not in LIDAR_COLUMNS:
+        raise MetadataError(f"lidar_mode {mode!r}: {width} columns, an Ouster sensor has "
+                            f"{', '.join(map(str, LIDAR_COLUMNS))}")
+    if rate not in LIDAR_RATES:
+        raise MetadataError(f"lidar_mode {mode!r}: {rate} Hz, an Ouster sensor runs at "
+                            f"{' or '.join(map(str, LIDAR_RATES))} Hz")
+    return width, rate
 
 
 def _find(d: dict, name: str):
@@ -120,16 +145,13 @@ class OusterMetadata:
         if missing:
             raise MetadataError(f"metadata lacks {', '.join(missing)}")
         mode = str(_find(d, "lidar_mode"))
-        try:
-            width = int(mode.split("x")[0])
-        except ValueError:
-            raise MetadataError(f"lidar_mode {mode!r} is not COLUMNSxRATE (e.g. '1024x10')") from None
+        width, _rate = parse_lidar_mode(mode)
 
         def array(name, shape=None, dtype=np.float64):
             try:
                 a = np.asarray(_find(d, name), dtype=dtype)
-            except (TypeError, ValueError):
-                raise MetadataError(f"{name} is not numeric") from None
+            except (TypeError, ValueError, OverflowError):
+                raise MetadataError(f"{name} is not numeric (or out of range)") from None
             if shape is not None:
                 try:
                     a = a.reshape(shape)
@@ -145,6 +167,12 @@ class OusterMetadata:
         if not (len(alt) == len(az) == len(shift)) or len(alt) == 0:
             raise MetadataError(f"beam_altitude_angles ({len(alt)}), beam_azimuth_angles ({len(az)}) and "
                                 f"pixel_shift_by_row ({len(shift)}) must have one entry per beam")
+        if len(alt) not in BEAM_COUNTS:
+            raise MetadataError(f"{len(alt)} beams (rows): an Ouster sensor has "
+                                f"{', '.join(map(str, BEAM_COUNTS))}")
+        if np.any(np.abs(shift) >= width):
+            raise MetadataError(f"pixel_shift_by_row has shifts of {int(np.abs(shift).max())} columns, "
+                                f"not within the {width} columns of lidar_mode {mode!r}")
         if legacy_origin:
             n = array(LEGACY_BEAM_ORIGIN).ravel()
             if n.size != 1:

@@ -33,6 +33,7 @@ from .preprocess import network_channels, range_to_u8, reflec_to_u8
 from .synth_data import make_frames, make_renderer
 from .train_config import DetectorTrainConfig
 from .yolox import YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
+from .yolox.loading import load_yolox_state_dict
 from .yolox.loss import yolox_loss
 
 
@@ -126,6 +127,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
+    # The --init checkpoint is checked before minutes of frame generation.
+    init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
     t_start = time.time()
     renderer = make_renderer(cfg.width)
     train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
@@ -136,7 +139,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
 
     model = YOLOX(yolox_config(cfg.model, num_classes=1))
     if cfg.init:
-        model.load_state_dict(load_checkpoint(cfg.init)[0].state_dict())
+        # A ValueError (one line: not a safe checkpoint, or weights that do not fit) for the CLI.
+        load_yolox_state_dict(model, init_weights)
     ema = EMA(model, cfg.ema_decay)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / cfg.warmup) * 0.5 *

@@ -14,6 +14,8 @@ but load through the same :func:`load_policy`.
 from __future__ import annotations
 
 import json
+import pickle
+import re
 from pathlib import Path
 
 import torch
@@ -58,15 +60,37 @@ def write_policy_contract(path: str | Path, config: PolicyConfig) -> Path:
     return write_contract(path, config.state, config.v_max, config.omega_max)
 
 
+def unsafe_reason(exc: BaseException) -> str:
+    """One line saying why ``torch.load(..., weights_only=True)`` refused a file -- never torch's
+    multi-line advice on how to load it unsafely."""
+    text = str(exc)
+    found = re.search(r"GLOBAL ([\w.]+)", text)
+    if found:
+        return (f"it pickles {found.group(1)}, which is code or an object, not weights "
+                f"(only tensors, numbers, strings and containers are read)")
+    if isinstance(exc, pickle.UnpicklingError) or "Weights only load failed" in text:
+        return "it holds pickled objects a weights-only load refuses"
+    first = next((line.strip() for line in text.splitlines() if line.strip()), "")
+    if isinstance(exc, RuntimeError) and "zip archive" in first:
+        return "the file is truncated or corrupted (not a readable PyTorch zip archive)"
+    return f"not a PyTorch checkpoint ({type(exc).__name__}{': ' + first[:160] if first else ''})"
+
+
+def safe_torch_load(path: str | Path):
+    """``torch.load`` of ``path`` without executing pickled code; a refusal is one line:
+    :class:`CheckpointError` ``"PATH: not a safe checkpoint: WHY"``."""
+    try:
+        return torch.load(str(path), map_location="cpu", weights_only=True)
+    except Exception as exc:  # noqa: BLE001 - torch raises many kinds for a bad file
+        raise CheckpointError(f"{path}: not a safe checkpoint: {unsafe_reason(exc)}") from None
+
+
 def read_checkpoint(path: str | Path) -> dict:
     """Load a checkpoint dict without executing pickled code."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"{path}: no such checkpoint file")
-    try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:
-        raise CheckpointError(f"{path}: not a loadable checkpoint ({exc.__class__.__name__}: {exc})") from exc
+    payload = safe_torch_load(path)
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise CheckpointError(f"{path}: not a {FORMAT} file")
     if payload.get("version") != VERSION:

@@ -16,7 +16,15 @@ project needs:
 * outputs are clamped to the limits; non-finite inputs are dropped (the source counts as
   not updated) and reported;
 * time going backwards (a simulation-time reset) clears every source's freshness rather
-  than trusting receipt times from the "future"; the e-stop lock survives the reset.
+  than trusting receipt times from the "future"; the e-stop lock survives the reset;
+* the joystick is judged by receipt time only: its header stamps are reported (an event
+  saying how old or how far ahead they are, e.g. a joystick laptop whose clock lags) but never
+  make the mux drop it, so the deadman always wins while held;
+* the autonomous source's stamps are checked: out of order, stale on arrival (older than its
+  timeout) or more than ``future_stamp_tolerance`` ahead of the mux's clock is dropped;
+* after an e-stop release (a False after a lock, or a heartbeat that resumes) nothing moves
+  until a source sends a new message: commands received before the release (while locked,
+  or before the lock) are never resumed.
 
 The joystick is mapped as ROS 2 teleop_twist_joy maps a sensor_msgs/Joy: holding the
 enable (deadman) button drives with the normal scales, holding the turbo button drives
@@ -88,6 +96,10 @@ class MuxConfig:
         command. Set it negative to let the expert back the robot out by hand.
     omega_max : float
         Output yaw-rate limit, rad/s (symmetric).
+    future_stamp_tolerance : float
+        Seconds an autonomous command's stamp may be ahead of the mux's clock (clock skew
+        between machines); beyond it the command is dropped (a stamp 1e6 s ahead is a broken
+        clock, not a command from now). > 0.
     """
 
     joy: JoyMapping = field(default_factory=JoyMapping)
@@ -98,9 +110,11 @@ class MuxConfig:
     v_min: float = 0.0
     v_max: float = 1.0
     omega_max: float = 1.0
+    future_stamp_tolerance: float = 1.0
 
     def __post_init__(self):
-        for name in ("joy_timeout", "autonomous_timeout", "estop_timeout", "v_min", "v_max", "omega_max"):
+        for name in ("joy_timeout", "autonomous_timeout", "estop_timeout", "v_min", "v_max", "omega_max",
+                     "future_stamp_tolerance"):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"mux option {name} must be a finite number, got {value!r}")
@@ -114,6 +128,8 @@ class MuxConfig:
             raise ValueError(f"need v_min <= 0 <= v_max, got v_min={self.v_min}, v_max={self.v_max}")
         if self.omega_max < 0:
             raise ValueError(f"omega_max must be >= 0, got {self.omega_max}")
+        if self.future_stamp_tolerance <= 0:
+            raise ValueError(f"future_stamp_tolerance must be > 0 s, got {self.future_stamp_tolerance}")
         for f in fields(JoyMapping):
             value = getattr(self.joy, f.name)
             if f.name.startswith("scale") and not math.isfinite(value):
@@ -175,6 +191,7 @@ class _Source:
     received: float | None = None
     last_stamp: float | None = None
     engaged: bool = True  # joystick only: deadman (or turbo) held in the last message
+    seq: int = 0          # the mux's input counter at acceptance (compared with the last release)
 
     def age(self, now: float) -> float | None:
         return None if self.received is None else now - self.received
@@ -216,10 +233,15 @@ class OverrideMux:
         self._auto = _Source("autonomous", self.config.autonomous_timeout)
         self._locked = bool(self.config.estop_initially_locked)
         self._estop_received: float | None = None
+        self._seq = 0                  # counts inputs, to order them against e-stop releases
+        self._release_seq = 0          # the counter at the last release: older commands never resume
         self._last_now: float | None = None
         self._events: list[str] = []
         #: The latest event text (why the last input was dropped), for the caller's log.
         self.last_event = ""
+        #: What the last joystick message's stamp said ("" when unremarkable): reported, never
+        #: a reason to drop it.
+        self.last_joy_stamp_note = ""
 
     # ------------------------------------------------------------------ time
     def _advance(self, now: float) -> float | None:
@@ -278,9 +300,39 @@ class OverrideMux:
             self._event(f"{src.name} message dropped: stale on arrival (stamp {now - stamp:.3f} s old, "
                         f"timeout {src.timeout} s)")
             return False
-        # A stamp ahead of our clock (another clock, small skew) is accepted: freshness
-        # is judged by receipt time, as twist_mux does.
+        if stamp - now > self.config.future_stamp_tolerance:
+            self._event(f"{src.name} message dropped: stamp {stamp - now:.3f} s in the future "
+                        f"(tolerance {self.config.future_stamp_tolerance} s)")
+            return False
+        # A stamp slightly ahead of our clock (another clock, small skew) is accepted:
+        # freshness is judged by receipt time, as twist_mux does.
         return True
+
+    def _joy_stamp_note(self, stamp: float | None, now: float) -> str:
+        """What a joystick stamp says, for the report only (the joystick is judged by receipt time)."""
+        if stamp is None or stamp == 0.0:
+            return ""
+        if not _finite(stamp):
+            return f"joystick stamp {stamp!r} is not finite (accepted: judged by receipt time)"
+        lag = now - float(stamp)
+        if lag > self._joy.timeout:
+            return f"joystick stamp {lag:.3f} s old: its clock lags? (accepted: judged by receipt time)"
+        if -lag > self.config.future_stamp_tolerance:
+            return f"joystick stamp {-lag:.3f} s in the future (accepted: judged by receipt time)"
+        return ""
+
+    def _locked_at(self, now: float) -> bool:
+        """The lock in force at ``now``: the latched e-stop, or a missing heartbeat."""
+        if self._locked:
+            return True
+        if self.config.estop_timeout > 0:
+            age = None if self._estop_received is None else now - self._estop_received
+            return age is None or not 0.0 <= age <= self.config.estop_timeout
+        return False
+
+    def _usable(self, src: _Source, now: float) -> bool:
+        """Fresh, and received after the last e-stop release."""
+        return src.fresh(now) and src.seq > self._release_seq
 
     # ------------------------------------------------------------------ inputs
     def joy(self, axes: Sequence[float], buttons: Sequence[int], now: float,
@@ -310,8 +362,9 @@ class OverrideMux:
         if not _finite(a_lin, a_ang):
             self._event(f"joystick message dropped: non-finite axes (linear {a_lin}, angular {a_ang})")
             return False
-        if not self._stamp_ok(self._joy, stamp, now):
-            return False
+        self.last_joy_stamp_note = self._joy_stamp_note(stamp, now)
+        if self.last_joy_stamp_note:
+            self._event(self.last_joy_stamp_note)
         turbo, enable = button(m.enable_turbo_button), button(m.enable_button)
         if turbo:
             s_lin, s_ang = m.scale_linear_turbo, m.scale_angular_turbo
@@ -323,8 +376,8 @@ class OverrideMux:
         self._joy.omega = s_ang * min(max(a_ang, -1.0), 1.0)
         self._joy.engaged = turbo or enable
         self._joy.received = float(now)
-        if stamp:
-            self._joy.last_stamp = float(stamp)
+        self._seq += 1
+        self._joy.seq = self._seq
         return True
 
     def autonomous(self, v: float, omega: float, now: float, stamp: float | None = None) -> bool:
@@ -339,24 +392,35 @@ class OverrideMux:
             return False
         self._auto.v, self._auto.omega = float(v), float(omega)
         self._auto.received = float(now)
+        self._seq += 1
+        self._auto.seq = self._seq
         if stamp:
             self._auto.last_stamp = float(stamp)
         return True
 
     def estop(self, locked: bool, now: float) -> None:
-        """The e-stop lock: True locks (zero output) until a False arrives."""
+        """The e-stop lock: True locks (zero output) until a False arrives.
+
+        A release (a False while locked, or a heartbeat resuming) makes every command received
+        so far unusable: nothing moves until a source sends a new one.
+        """
         now = self._advance(now)
         if now is None:
             return
+        was_locked = self._locked_at(now)
         self._locked = bool(locked)
         self._estop_received = float(now)
+        if was_locked and not self._locked_at(now):
+            self._release_seq = self._seq
+            self._event("e-stop released: waiting for a new command from a source")
 
     # ------------------------------------------------------------------ output
-    @staticmethod
-    def _describe(src: _Source, now: float) -> str:
+    def _describe(self, src: _Source, now: float) -> str:
         age = src.age(now)
         if age is None:
             return f"{src.name} silent"
+        if src.fresh(now) and src.seq <= self._release_seq:
+            return f"{src.name}: nothing new since the e-stop release"
         return f"{src.name} stale ({age:.2f} s > {src.timeout} s)"
 
     def output(self, now: float) -> MuxOutput:
@@ -367,31 +431,27 @@ class OverrideMux:
         if now is None:
             return MuxOutput(0.0, 0.0, "none", False, self._locked, "no usable time: zero", events=events)
 
-        locked = self._locked
-        why_locked = "e-stop locked"
-        if c.estop_timeout > 0:
-            age = None if self._estop_received is None else now - self._estop_received
-            if age is None or not 0.0 <= age <= c.estop_timeout:
-                locked, why_locked = True, (f"e-stop heartbeat missing (> {c.estop_timeout} s)"
-                                            if not self._locked else why_locked)
+        locked = self._locked_at(now)
+        why_locked = "e-stop locked" if self._locked else f"e-stop heartbeat missing (> {c.estop_timeout} s)"
         if locked:
             return MuxOutput(0.0, 0.0, "none", False, True, f"{why_locked}: zero", events=events)
 
-        if self._joy.fresh(now) and self._joy.engaged:
+        joy_fresh = self._usable(self._joy, now)
+        if joy_fresh and self._joy.engaged:
             v, w, clamped = self._clamp(self._joy.v, self._joy.omega)
             reason = "joystick: deadman held, expert overrides" + (" (clamped)" if clamped else "")
             return MuxOutput(v, w, "joystick", True, False, reason, clamped, events)
 
-        if self._auto.fresh(now):
+        if self._usable(self._auto, now):
             v, w, clamped = self._clamp(self._auto.v, self._auto.omega)
-            if self._joy.fresh(now):
+            if joy_fresh:
                 lead = "autonomous: deadman released"
             else:
                 lead = f"autonomous ({self._describe(self._joy, now)})"
             return MuxOutput(v, w, "autonomous", False, False, lead + (" (clamped)" if clamped else ""),
                              clamped, events)
 
-        joy_state = ("joystick deadman released" if self._joy.fresh(now)
+        joy_state = ("joystick deadman released" if joy_fresh
                      else self._describe(self._joy, now))
         reason = f"no fresh source ({joy_state}, {self._describe(self._auto, now)}): zero"
         return MuxOutput(0.0, 0.0, "none", False, False, reason, events=events)

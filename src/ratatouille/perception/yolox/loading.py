@@ -6,6 +6,8 @@ from pathlib import Path
 
 import torch
 
+from ratatouille.policy.checkpoint import CheckpointError, safe_torch_load
+
 from .config import YoloxConfig, yolox_config
 from .model import YOLOX
 
@@ -69,7 +71,9 @@ def load_checkpoint(path: str | Path, name: str | None = None) -> tuple[YOLOX, d
         Our checkpoints' ``"meta"`` (input format, training provenance); for an official one
         ``{"channels": "gray", "classes": COCO ids, "person_class": 0}``.
     """
-    ckpt = torch.load(str(path), map_location="cpu", weights_only=True)
+    if not Path(path).is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file")
+    ckpt = safe_torch_load(path)        # CheckpointError (a ValueError): one line, never torch's advice
     if not isinstance(ckpt, dict) or "model" not in ckpt:
         raise StateDictMismatch(f"{path}: expected a dict with the state dict under 'model'")
     sd = ckpt["model"]
