@@ -294,15 +294,17 @@ def test_broken_bags_error_naming_the_file_and_the_rest_goes_on(tmp_path):
     (nometa / "metadata.yaml").unlink()
     results = extract_many([trunc, garbage, tmp_path / "good", nometa, tmp_path / "missing", badmeta], workers=2)
     errors = [r.error for r in results]
-    assert str(trunc) in errors[0] and "magic" in errors[0].lower()
-    assert str(garbage) in errors[1] and errors[1]
-    assert errors[2] == "" and results[2].samples > 30
+    # The synthetic bag is one chunk: cut in half nothing is intact, and the loss is named.
+    assert str(trunc) in errors[0] and "no intact chunk" in errors[0] and "truncated" in errors[0]
+    # A destroyed summary and footer lose nothing: the chunks are read sequentially.
+    assert errors[1] == "" and results[1].samples == results[2].samples and results[1].damage
+    assert errors[2] == "" and results[2].samples > 30 and not results[2].damage
     assert str(nometa) in errors[3] and "metadata" in errors[3]
     assert str(tmp_path / "missing") in errors[4]
     assert str(badmeta) in errors[5] and "YAML" in errors[5]
     lines, summary = summary_lines(results)
-    assert summary["failed"] == 5 and summary["samples"] == results[2].samples
-    assert sum(line.startswith("ERROR") for line in lines) == 5
+    assert summary["failed"] == 4 and summary["samples"] == 2 * results[2].samples
+    assert sum(line.startswith("ERROR") for line in lines) == 4
 
 
 def test_expert_joystick_inverts_the_mux_mapping():

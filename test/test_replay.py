@@ -201,8 +201,11 @@ def test_broken_bags_give_an_error_naming_the_file(tmp_path):
     broken = tmp_path / "broken"
     shutil.copytree(DATA_BAG, broken)
     f = next(broken.glob("*.mcap"))
-    f.write_bytes(f.read_bytes()[: f.stat().st_size // 3])
-    with pytest.raises(BagError, match=str(broken)):
+    full = f.read_bytes()
+    f.write_bytes(full[: len(full) // 3])      # a third: the intact chunks are read (salvage)
+    assert 0 < len(read_messages(broken, MUX_INPUTS)) < len(read_messages(DATA_BAG, MUX_INPUTS))
+    f.write_bytes(full[:300])                  # inside the first chunk: nothing usable
+    with pytest.raises(BagError, match=f"{broken}.*no intact chunk"):
         read_messages(broken, MUX_INPUTS)
 
 

@@ -136,6 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_stack_eval(sub, SHIPPED_POLICY)
     add_train_detector(sub)
     add_extract(sub)
+    __import__("ratatouille.bags.cli").bags.cli.add_check_subcommand(sub)
     add_collect_bags(sub)
     add_replay(sub)
     add_sim_commands(sub)

@@ -59,6 +59,7 @@ def summary_lines(results: list[BagExtraction]) -> tuple[list[str], dict]:
         if r.error:
             lines.append(f"ERROR {r.error}")
             continue
+        lines += [f"WARNING {r.bag}: salvaged, {d}" for d in r.damage]
         extra = f", state node states equal {r.matched_states}/{r.recorded_states}" if r.recorded_states else ""
         lines.append(f"{r.bag}: {r.duration:.1f} s, {len(r.episodes)} episodes, {r.samples} samples, "
                      f"{r.expert_samples} expert{extra}"
@@ -98,3 +99,58 @@ def add_subcommand(sub) -> None:
     p.add_argument("--workers", type=int, default=1, help="parallel processes over bags")
     bag_names.add_arguments(p)
     p.set_defaults(func=extract_main)
+
+
+# ---------------------------------------------------------------- bag-check
+def check_bag(bag, names: bag_names.TopicNames = bag_names.TopicNames()) -> tuple[int, list[str]]:
+    """``(exit code, report lines)``: 0 intact, 1 damaged but usable, 2 unusable."""
+    from .extract import _scan
+
+    lines = [f"bag: {bag}"]
+    per_topic: dict[str, list] = {}
+
+    def see(c, t, raw):
+        e = per_topic.setdefault(c.topic, [c.msgtype, 0, t, t])
+        e[1] += 1
+        e[2], e[3] = min(e[2], t), max(e[3], t)
+
+    try:
+        scan = _scan(bag, sink=see)
+    except BagError as exc:
+        return 2, lines + [f"UNUSABLE {exc}"]
+    chunks = scan.chunks
+    ok = [c for c in chunks if c.status == "ok"]
+    unchecked = [c for c in chunks if c.status == "unchecked"]
+    lines.append(f"files: {len(scan.files)}; chunks: {len(chunks)}, {len(ok)} CRC ok, {len(unchecked)} without CRC, "
+                 f"{len(scan.bad_chunks)} bad")
+    lines += [f"DAMAGE {line}" for line in scan.report_lines()]
+    lines.append("topics (messages in intact chunks, first-last message time):")
+    for topic, (msgtype, n, a, b) in sorted(per_topic.items()):
+        lines.append(f"  {topic} ({msgtype}): {n} messages, {a * 1e-9:.3f}-{b * 1e-9:.3f} s")
+    r = _extract_one(str(bag), names)
+    if r.error:
+        lines.append(f"extract: nothing ({r.error})")
+    else:
+        lines.append(f"extract: {len(r.episodes)} episodes, {r.samples} samples ({r.expert_samples} expert), "
+                     f"{r.duration:.1f} s")
+    return (1 if scan.damaged else 0), lines
+
+
+def bag_check_main(args) -> int:
+    try:
+        names = bag_names.from_arguments(args)
+    except ValueError as exc:
+        print(f"ERROR {exc}", file=sys.stderr)
+        return 2
+    code, lines = check_bag(args.bag, names)
+    for line in lines:
+        print(line)
+    print({0: "intact", 1: "damaged, usable", 2: "unusable"}[code])
+    return code
+
+
+def add_check_subcommand(sub) -> None:
+    p = sub.add_parser("bag-check", help="bag integrity (chunk CRCs, truncation), topics and what extract gets")
+    p.add_argument("bag", help="rosbag2 bag directory (or .mcap file)")
+    bag_names.add_arguments(p)
+    p.set_defaults(func=bag_check_main)

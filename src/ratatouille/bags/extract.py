@@ -104,6 +104,7 @@ class BagExtraction:
     disambiguated: int = 0
     out_of_order: int = 0
     skipped: dict = field(default_factory=dict)
+    damage: list = field(default_factory=list)   # what the bag lost (bad chunks, truncation)
     error: str = ""
 
     @property
@@ -136,20 +137,61 @@ def states_equal(a: PolicyState | None, b: PolicyState) -> bool:
     return agreement(a, b) == 4
 
 
-def bag_topics(bag) -> dict[str, tuple[str, int]]:
-    """``{topic: (msgtype, message count)}`` of a bag, names as stored (raises :class:`BagError`)."""
-    from rosbags.rosbag2 import Reader
+def _scan(bag, want=None, sink=None):
+    """:func:`ratatouille.bags.mcap_scan.scan_bag`, its failures as :class:`BagError` naming the bag.
+
+    A bag none of whose chunks is intact is an error naming what was lost; a partly damaged one
+    is read (every intact chunk) and its losses are in the returned scan's ``report_lines()``.
+    """
+    from .mcap_scan import ScanError, scan_bag
 
     try:
-        with Reader(Path(bag)) as reader:
-            counts: dict[str, int] = {}
-            types = {}
-            for c in reader.connections:
-                counts[c.topic] = counts.get(c.topic, 0) + c.msgcount
-                types[c.topic] = c.msgtype
-            return {t: (types[t], counts[t]) for t in types}
-    except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
+        scan = scan_bag(Path(bag), want, sink)
+    except ScanError as exc:
+        raise BagError(f"{bag}: cannot read the bag: {exc}") from exc
+    except OSError as exc:
         raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+    if not any(c.usable for c in scan.chunks):
+        lost = "; ".join(scan.report_lines()) or "no chunks"
+        raise BagError(f"{bag}: cannot read the bag: no intact chunk ({lost})")
+    return scan
+
+
+def bag_topics(bag) -> dict[str, tuple[str, int]]:
+    """``{topic: (msgtype, message count)}`` of a bag's intact chunks, names as stored (raises
+    :class:`BagError`)."""
+    counts: dict[str, int] = {}
+    types: dict[str, str] = {}
+
+    def count(c, t, raw):
+        counts[c.topic] = counts.get(c.topic, 0) + 1
+
+    scan = _scan(bag, sink=count)
+    for f in scan.files:
+        for c in f.channels.values():
+            types.setdefault(c.topic, c.msgtype)
+    return {t: (types[t], counts.get(t, 0)) for t in types}
+
+
+def read_bag(bag, topics: Iterable[str] | Mapping[str, str]):
+    """``([(bag_time_s, topic, msgtype, raw, msg), ...] in bag order, BagScan)``; see
+    :func:`decoded_messages`."""
+    store = typestore()
+    as_name = ({absolute(k): v for k, v in topics.items()} if isinstance(topics, Mapping)
+               else {absolute(t): t for t in topics})
+    raw_msgs = []
+    scan = _scan(bag, want=lambda c: absolute(c.topic) in as_name,
+                 sink=lambda c, t, raw: raw_msgs.append((t, c, raw)))
+    raw_msgs.sort(key=lambda m: m[0])         # bag (log time) order across chunks and files, stable
+    out = []
+    for t, conn, raw in raw_msgs:
+        try:
+            msg = store.deserialize_cdr(raw, conn.msgtype)
+        except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
+            raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
+                           f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
+        out.append((t * 1e-9, as_name[absolute(conn.topic)], conn.msgtype, raw, msg))
+    return out, scan
 
 
 def decoded_messages(bag, topics: Iterable[str] | Mapping[str, str]):
@@ -157,38 +199,24 @@ def decoded_messages(bag, topics: Iterable[str] | Mapping[str, str]):
 
     ``topics`` names the wanted topics, matched with or without a leading slash and reported
     under the name asked for; a mapping ``{bag topic: name}`` reports each under its value.
-    rosbag2's Reader with the project's typestore: AnyReader would re-parse the embedded
-    definitions of every bag, which costs more than reading a short bag. Every failure
-    (unreadable file, undecodable message) is a :class:`BagError` naming the bag.
+    Read chunk by chunk (:mod:`ratatouille.bags.mcap_scan`): chunks failing their CRC and the
+    part of a truncated file after its last intact chunk are skipped. Every failure (no intact
+    chunk, undecodable message) is a :class:`BagError` naming the bag.
     """
-    from rosbags.rosbag2 import Reader
-
-    store = typestore()
-    as_name = ({absolute(k): v for k, v in topics.items()} if isinstance(topics, Mapping)
-               else {absolute(t): t for t in topics})
-    try:
-        with Reader(Path(bag)) as reader:
-            conns = [c for c in reader.connections if absolute(c.topic) in as_name]
-            for conn, t, raw in reader.messages(connections=conns):
-                try:
-                    msg = store.deserialize_cdr(raw, conn.msgtype)
-                except Exception as exc:  # noqa: BLE001 - any decoding failure is this bag's error
-                    raise BagError(f"{bag}: message on {conn.topic} at {t * 1e-9:.3f} s does not decode as "
-                                   f"{conn.msgtype} ({type(exc).__name__}: {exc})") from exc
-                yield t * 1e-9, as_name[absolute(conn.topic)], conn.msgtype, raw, msg
-    except BagError:
-        raise
-    except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
-        raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+    yield from read_bag(bag, topics)[0]
 
 
-def read_inputs(bag: Path, cfg: ExtractConfig) -> dict:
-    """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order."""
+def read_inputs(bag: Path, cfg: ExtractConfig, lost: list | None = None) -> dict:
+    """Decode the topics extraction needs: ``{topic: [(bag_time_s, msg), ...]}`` in bag order.
+    ``lost`` receives the scan's report of damaged or missing parts."""
     wanted = {cfg.pose_topic, cfg.tracks_topic, cfg.path_topic, cfg.command_topic, cfg.status_topic,
               cfg.state_topic}
     out: dict = {t: [] for t in wanted}
-    for t, topic, _, _, msg in decoded_messages(bag, wanted):
+    msgs, scan = read_bag(bag, wanted)
+    for t, topic, _, _, msg in msgs:
         out[topic].append((t, msg))
+    if lost is not None:
+        lost.extend(scan.report_lines())
     return out
 
 
@@ -306,7 +334,7 @@ def extract_bag(bag, cfg: ExtractConfig = ExtractConfig(), names: TopicNames = T
     bag = Path(bag)
     result = BagExtraction(str(bag))
     cfg = cfg.with_topics(resolve_topics(bag, cfg, names))
-    data = read_inputs(bag, cfg)
+    data = read_inputs(bag, cfg, result.damage)
     events = _events(data, cfg, result)
     if not events:
         raise BagError(f"{bag}: no localised pose, tracks, path or executed command in the bag "

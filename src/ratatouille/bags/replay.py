@@ -34,7 +34,7 @@ from ratatouille.core import topics
 from ratatouille.core.geometry import relative_poses
 from ratatouille.core.messages import header_seconds, pose_of_odometry
 
-from .extract import BagError, bag_topics, decoded_messages  # noqa: F401 - bag_topics: re-exported
+from .extract import BagError, _scan, bag_topics, decoded_messages, read_bag  # noqa: F401 - bag_topics: re-exported
 from .names import Resolved, TopicNames, resolve
 
 #: Inputs of an override_mux + fake_jackal replay; the autonomous source is whichever of the
@@ -76,28 +76,32 @@ def stamp_of(msg) -> float | None:
 
 def bag_offers(bag) -> dict[str, list]:
     """``{topic: offered QoS profiles}`` as the bag recorded them (``[]`` when it did not)."""
-    from rosbags.rosbag2 import Reader
+    from rosbags.rosbag2.metadata import parse_qos
 
-    try:
-        with Reader(Path(bag)) as reader:
-            return {c.topic: list(c.ext.offered_qos_profiles) for c in reader.connections}
-    except Exception as exc:  # noqa: BLE001 - rosbags raises several types for broken files
-        raise BagError(f"{bag}: cannot read the bag: {type(exc).__name__}: {exc}") from exc
+    out: dict[str, list] = {}
+    for f in _scan(bag).files:
+        for c in f.channels.values():
+            out.setdefault(c.topic, parse_qos(c.offered_qos_profiles) if c.offered_qos_profiles.strip() else [])
+    return out
 
 
-def read_messages(bag, topics) -> list[BagMessage]:
+def read_messages(bag, topics, lost: list | None = None) -> list[BagMessage]:
     """Every message of ``topics`` in the bag, decoded with the project typestore, in bag order.
 
     ``topics``: names (matched with or without a leading slash, reported as asked), or a mapping
     ``{bag topic: name to report}`` (:meth:`ratatouille.bags.names.Resolved.rename`).
+    A damaged bag gives the messages of its intact chunks; ``lost`` receives what was lost
+    (:mod:`ratatouille.bags.mcap_scan`).
 
     Raises
     ------
     BagError
         Naming the bag and the problem: unreadable file, undecodable message.
     """
-    out = [BagMessage(t, topic, msgtype, bytes(raw), msg)
-           for t, topic, msgtype, raw, msg in decoded_messages(bag, topics)]
+    msgs, scan = read_bag(bag, topics)
+    if lost is not None:
+        lost.extend(scan.report_lines())
+    out = [BagMessage(t, topic, msgtype, bytes(raw), msg) for t, topic, msgtype, raw, msg in msgs]
     # The reader merges files and connections by time; keep that order, stable on ties.
     out.sort(key=lambda m: m.time)
     return out

@@ -21,6 +21,9 @@ each file at its first message there; its offers are fixed from its first messag
 channel may not change, and rosbags reads a topic only where the channel's offers equal the
 metadata's), before that they may still be set.
 
+Every chunk carries the CRC32 of its records (``uncompressed_crc``), which rosbags' writer
+leaves 0; :mod:`ratatouille.bags.mcap_scan` verifies it.
+
 Write errors (a full disk, ``EFBIG``): the failed checkpoint is undone by rewriting the
 previous summary over its own, already allocated bytes, and :class:`BagWriteError` is raised;
 the bag keeps everything up to the previous checkpoint.
@@ -30,7 +33,9 @@ from __future__ import annotations
 
 import errno
 import os
+import struct
 import time
+import zlib
 from pathlib import Path
 
 import yaml
@@ -110,6 +115,18 @@ class _CheckpointedMcap(McapWriter):
                                      connection.ext.serialization_format, metadata.getvalue()))
         self.channel_stats[connection.id] = 0
         write_channel(self.chunk.bio, self.channels[-1], self.schemas)
+
+    def close_chunk(self) -> None:
+        """rosbags' chunk record, with its ``uncompressed_crc`` set (rosbags writes 0: none).
+
+        The CRC32 of the chunk's records, as the MCAP specification defines it, lets readers
+        (:mod:`ratatouille.bags.mcap_scan`) detect and skip a damaged chunk.
+        """
+        crc = zlib.crc32(self.chunk.bio.getvalue())
+        start = len(self.bio.data)
+        super().close_chunk()
+        # opcode (1) + length (8) + message_start_time, message_end_time, uncompressed_size (3 x 8)
+        self.bio.data[start + 33:start + 37] = struct.pack("<I", crc)
 
     @property
     def size(self) -> int:

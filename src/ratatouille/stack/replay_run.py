@@ -122,7 +122,10 @@ def replay_bag(bag, out, stack="params/stacks/replay_mux.yaml", domain: int | No
                        f"{', '.join(sorted(available)) or 'no topics'}") from None
     if topics.get(COMMAND_TOPIC, ("", 0))[1] == 0:
         resolve_replay_topics(bag, names)        # raises, naming the missing role and the bag's topics
-    recorded = read_messages(bag, rename)
+    lost: list = []
+    recorded = read_messages(bag, rename, lost)
+    for line in lost:
+        print(f"WARNING {bag}: salvaged, {line}", file=sys.stderr)
     inputs = [m for m in recorded if m.topic in MUX_INPUTS]
     spec = load_stack(stack)
     mux_params = next(n for n in spec.nodes if n.name == "override_mux").params
