@@ -4,7 +4,8 @@
 ``ratatouille presets``  list the paper's models and the schedules
 ``ratatouille info``     print a checkpoint's config and provenance
 ``ratatouille launch``   start a stack of ROS nodes as separate processes
-``ratatouille extract`` / ``collect-bags`` / ``replay``   bags (docs/bags.md)
+``ratatouille extract`` / ``collect-bags`` / ``replay`` / ``bag-check``   bags (docs/bags.md)
+``ratatouille scenes``   procedural scenes (the generator, docs/simulator.md)
 ``ratatouille contract`` write the state contract beside a policy checkpoint
 ``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
@@ -123,10 +124,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("checkpoint")
     p.set_defaults(func=_cmd_contract)
 
+    from ratatouille.bags.cli import add_check_subcommand as add_bag_check
     from ratatouille.bags.cli import add_subcommand as add_extract
     from ratatouille.core.contract import SHIPPED_POLICY
     from ratatouille.perception.cli import add_subcommand as add_train_detector
     from ratatouille.sim.cli import add_subcommands as add_sim_commands
+    from ratatouille.sim.generator import add_subcommand as add_scenes
     from ratatouille.stack.collect_bags import add_subcommand as add_collect_bags
     from ratatouille.stack.demo import add_subcommand as add_demo
     from ratatouille.stack.launch import add_subcommand as add_launch
@@ -136,10 +139,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_stack_eval(sub, SHIPPED_POLICY)
     add_train_detector(sub)
     add_extract(sub)
-    __import__("ratatouille.bags.cli").bags.cli.add_check_subcommand(sub)
+    add_bag_check(sub)
     add_collect_bags(sub)
     add_replay(sub)
     add_sim_commands(sub)
+    add_scenes(sub)
     add_demo(sub)
     return parser
 

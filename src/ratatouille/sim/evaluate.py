@@ -17,7 +17,6 @@ import multiprocessing as mp
 import os
 import platform
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict
 from pathlib import Path
 from typing import Callable
 
@@ -142,9 +141,9 @@ def run_parallel(driver_spec, items: list[tuple[Scenario, int]], workers: int = 
 
 # ------------------------------------------------------------------ expert reference
 def _episode_key(sc: Scenario, seed: int) -> str:
-    spec = {"v": SIM_VERSION, "path": sc.path_spec, "counts": [sc.static, sc.regular, sc.aggressive],
-            "static_positions": sc.static_positions, "crowd": [sc.crowd_center, sc.crowd_radius],
-            "sim": asdict(sc.sim), "reward": asdict(sc.reward), "seed": seed}
+    # The scenario's own spec (walkers and start offset included when set), so two scenarios that
+    # differ in any of it never share a cached return.
+    spec = {"v": SIM_VERSION, **sc.spec(), "seed": seed}
     return hashlib.sha1(json.dumps(spec, sort_keys=True, default=str).encode()).hexdigest()
 
 

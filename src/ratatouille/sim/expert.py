@@ -117,7 +117,9 @@ class SamplingExpert:
         dt = sim.dt
         poses = rollout(world.pose, seq, dt)
         lp = LocalPath(world.path, world.s, 1.0, h * dt * sim.v_max + 1.5)
-        s, dev, thd = lp.errors(poses[..., :2], poses[..., 2])
+        # Progress and deviation as the World measures them (its projection window, 2 m): an
+        # acute corner must not look cut when the World would count the robot off the path.
+        s, dev, thd = lp.errors_continuous(poses[..., :2], poses[..., 2], world.s)
         prev_s = np.concatenate([np.full((b, 1), world.s), s[:, :-1]], axis=1)
         r = rw.path_scale * (rw.progress_per_node * (s - prev_s) / rw.node_spacing
                              - rw.deviation_scale * (dev + rw.deviation_heading * np.abs(thd)))

@@ -96,3 +96,45 @@ class LocalPath:
         th_dev = (wrap_angle(th - self.heading[best_j].reshape(shape)) if th is not None
                   else np.zeros_like(dev))
         return s, dev, th_dev
+
+    def errors_continuous(self, xy: np.ndarray, th: np.ndarray, s0: float, window: float = 2.0):
+        """:meth:`errors` of rollouts (B, H, 2) with progress that moves as the World's does.
+
+        The World projects the robot only onto the segments within ``window`` m of its last
+        arc length (:meth:`PathPolyline.project` with ``s_hint``), so on a path that folds
+        back on itself (an acute corner) a rollout cutting across the fold stays on the first
+        leg, far from the path, while :meth:`errors` would put it on the second one. Each
+        step here is projected within ``window`` of the step before (``s0`` before the
+        first). Sequences whose :meth:`errors` never jumps by more than ``window`` from one
+        step to the next come back exactly as :meth:`errors` gives them.
+        """
+        s, dev, thd = self.errors(xy, th)
+        b, h = s.shape
+        prev = np.concatenate([np.full((b, 1), float(s0)), s[:, :-1]], axis=1)
+        jump = np.abs(s - prev) > window
+        rows = np.nonzero(jump.any(axis=1))[0]
+        if not len(rows):
+            return s, dev, thd
+        first = np.argmax(jump[rows], axis=1)
+        s, dev, thd = s.copy(), dev.copy(), thd.copy()
+        sp = np.where(first > 0, s[rows, np.maximum(first - 1, 0)], float(s0))
+        lo, hi = self.s_nodes[:-1], self.s_nodes[1:]
+        for k in range(int(first.min()), h):
+            act = first <= k
+            if not act.any():
+                continue
+            r = rows[act]
+            p = xy[r, k]
+            dx, dy = p[:, None, 0] - self.a[:, 0], p[:, None, 1] - self.a[:, 1]
+            t = np.clip((dx * self.seg[:, 0] + dy * self.seg[:, 1]) / self.seg_len ** 2, 0.0, 1.0)
+            ex = self.a[:, 0] + t * self.seg[:, 0] - p[:, None, 0]
+            ey = self.a[:, 1] + t * self.seg[:, 1] - p[:, None, 1]
+            d2 = ex ** 2 + ey ** 2
+            near = (lo[None] <= sp[act, None] + window) & (hi[None] >= sp[act, None] - window)
+            d2 = np.where(near, d2, np.inf)
+            j = np.argmin(d2, axis=1)
+            s[r, k] = lo[j] + t[np.arange(len(r)), j] * self.seg_len[j]
+            dev[r, k] = np.sqrt(d2[np.arange(len(r)), j])
+            thd[r, k] = wrap_angle(th[r, k] - self.heading[j])
+            sp[act] = s[r, k]
+        return s, dev, thd

@@ -7,8 +7,14 @@ unicycle model: it does not cooperate, humans assume it does (as in DR-MPC).
 Static humans are polygon obstacles for ORCA, so dynamic humans avoid them
 fully and they never move.
 
+Dynamic humans are the crossing circle's (``regular`` + ``aggressive``, random
+from the seed) followed by the scenario's ``walkers``, which walk a fixed route
+(start, via points, goal) and back again, forever; static humans come last.
+
 Everything random comes from one ``numpy.random.Generator`` seeded by the
 episode seed; pyrvo itself is deterministic, so a seed fixes the episode.
+Walkers and the start offset draw no random numbers, so a scenario without
+them runs exactly as it did before they existed.
 """
 
 from __future__ import annotations
@@ -29,6 +35,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from .scenarios import Scenario
 
 OUTCOMES = ("running", "goal", "collision", "corridor", "end", "stuck", "timeout")
+#: A walker heads for its next route point once within this distance of a via point (m); its
+#: route's two ends use ``SimConfig.goal_switch_dist`` as the crossing humans' goals do.
+WAYPOINT_REACH = 0.5
 
 
 def segment_min_distance(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray) -> np.ndarray:
@@ -90,7 +99,7 @@ class World:
         self.t = 0.0
         self.steps = 0
         self.outcome = "running"
-        start = self.path.pose_at(0.0)[0]
+        start = scenario.start_pose(self.path)  # the path's first pose, moved by start_offset
         self.pose = start.copy()
         self.s = 0.0
         self.v_last = np.zeros(2)  # world-frame velocity over the last step
@@ -112,7 +121,8 @@ class World:
                             else self.path.resampled(0.2).points.mean(axis=0), dtype=np.float64)
         radius = sc.crowd_radius if sc.crowd_radius is not None else cfg.crowd_radius
         starts, goals = [], []
-        taken = [self.pose[:2]] + list(static)
+        walkers = sc.walkers or []
+        taken = [self.pose[:2]] + list(static) + [np.asarray(w["start"], dtype=np.float64) for w in walkers]
         for _ in range(n_dyn):
             for attempt in range(500):
                 phi = rng.uniform(0.0, 2.0 * np.pi)
@@ -127,13 +137,26 @@ class World:
             starts.append(p)
             goals.append(g)
         self.centre, self.radius = centre, radius
+        # Walkers: routes start -> via... -> goal, walked back and forth (no random numbers).
+        self.n_crowd = n_dyn
+        self.routes = [np.array([w["start"], *w.get("via", []), w["goal"]], dtype=np.float64) for w in walkers]
+        self.route_target = [1] * len(walkers)   # index of the route point each walker heads for
+        self.route_step = [1] * len(walkers)     # +1 towards the goal, -1 back towards the start
+        starts += [r[0] for r in self.routes]
+        goals += [r[1] for r in self.routes]
+        n_dyn += len(walkers)
+        self.pref_speed = (None if not walkers else np.array(
+            [cfg.human_pref_speed] * self.n_crowd
+            + [cfg.human_pref_speed if w.get("speed") is None else float(w["speed"]) for w in walkers])[:, None])
         n_static = len(static)
         self.n_dyn, self.n_static = n_dyn, n_static
         self.pos = np.array(starts + list(static), dtype=np.float64).reshape(-1, 2)
         self.vel = np.zeros_like(self.pos)
         self.goals = np.array(goals, dtype=np.float64).reshape(-1, 2)
-        # Which dynamic humans are aggressive: the last `aggressive` of them.
-        self.aggressive = np.array([i >= sc.regular for i in range(n_dyn)] + [False] * n_static, dtype=bool)
+        # Which dynamic humans are aggressive: the last `aggressive` of the crowd, and the walkers marked so.
+        self.aggressive = np.array([i >= sc.regular for i in range(self.n_crowd)]
+                                   + [bool(w.get("aggressive", False)) for w in walkers] + [False] * n_static,
+                                   dtype=bool)
         self.dynamic = np.array([True] * n_dyn + [False] * n_static, dtype=bool)
 
     def _static_positions(self, sc: "Scenario") -> list[np.ndarray]:
@@ -182,16 +205,26 @@ class World:
     def _pref_velocities(self, pos: np.ndarray, goals: np.ndarray) -> np.ndarray:
         d = goals - pos[: self.n_dyn]
         n = np.linalg.norm(d, axis=1, keepdims=True)
-        return d / np.maximum(n, 1e-9) * np.minimum(self.cfg.human_pref_speed, n / self.cfg.dt)
+        speed = self.cfg.human_pref_speed if self.pref_speed is None else self.pref_speed
+        return d / np.maximum(n, 1e-9) * np.minimum(speed, n / self.cfg.dt)
 
     def _switch_goals(self) -> None:
-        """New goal across the crowd circle for each dynamic human that reached its goal."""
-        for i in range(self.n_dyn):
+        """New goal across the crowd circle for each crossing human that reached its goal;
+        the next route point for each walker that reached its target (turning at either end)."""
+        for i in range(self.n_crowd):
             if np.linalg.norm(self.pos[i] - self.goals[i]) < self.cfg.goal_switch_dist:
                 here = np.arctan2(*(self.pos[i] - self.centre)[::-1])
                 phi = here + np.pi + self.rng.uniform(-np.pi / 3, np.pi / 3)
                 self.goals[i] = (self.centre + self.radius * np.array([np.cos(phi), np.sin(phi)])
                                  + self.rng.normal(0.0, self.cfg.goal_noise, 2))
+        for j, route in enumerate(self.routes):
+            i, k = self.n_crowd + j, self.route_target[j]
+            reach = self.cfg.goal_switch_dist if k in (0, len(route) - 1) else WAYPOINT_REACH
+            if np.linalg.norm(self.pos[i] - route[k]) < reach:
+                if k + self.route_step[j] not in range(len(route)):
+                    self.route_step[j] = -self.route_step[j]
+                self.route_target[j] = k + self.route_step[j]
+                self.goals[i] = route[self.route_target[j]]
 
     # ------------------------------------------------------------------ query
     @property
