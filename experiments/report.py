@@ -309,6 +309,60 @@ def trajectory_figure(results: dict, path: Path) -> Path | None:
     return path
 
 
+SHIELD = RESULTS / "shield"
+
+
+def _shield_run(scenarios: str, tag: str) -> dict | None:
+    p = SHIELD / f"{scenarios}__{tag}.json"
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def shield_section() -> str:
+    """The safety shield's paired effect on the shipped policy (experiments/shield_eval.py's runs)."""
+    chosen = SHIELD / "chosen_margin.json"
+    if not chosen.exists():
+        return "Pending: `python experiments/shield_eval.py` has not been run.\n"
+    margin = json.loads(chosen.read_text())["margin"]
+    lines = ["The shipped policy with and without the safety shield (`docs/shield.md`) on the same episodes:",
+             "B - A with a paired 95% bootstrap interval (2,000 resamples, seed 0). The margin is a clearance",
+             f"between surfaces; {margin} m was chosen on `validation` only (highest SR, then lowest CPM), the",
+             "default is the reward's too-close clearance. Goal (issue 13): CPM <= 0.005 and SR at least 0.05",
+             "higher at no more than 10% longer NT.\n",
+             "| scenarios | shield | SR | CPM | NT (s) | norm. reward | SR B - A | CPM B - A | NT B - A |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for s in ("suite27", "suite27_x10", "generated_test"):
+        base = _shield_run(s, "none")
+        if base is None:
+            continue
+        ra, ref_a = results_from_records(base["episodes"])
+        lines.append(f"| `{s}` | none | " + " | ".join(fmt(base.get(k), f) for k, _, f in METRICS) + " | | | |")
+        for tag, label in (("default", "default margin"), (f"margin_{margin}", f"margin {margin} m")):
+            b = _shield_run(s, tag)
+            if b is None:
+                continue
+            rb, ref_b = results_from_records(b["episodes"])
+            d = paired_difference(ra, rb, ref_a, ref_b)
+            cells = []
+            for k, f in (("success_rate", "{:+.3f}"), ("collisions_per_meter", "{:+.4f}"), ("navigation_time", "{:+.2f}")):
+                x = d[k]
+                cells.append("-" if x["diff"] is None else
+                             f"{f.format(x['diff'])} [{f.format(x['low'])}, {f.format(x['high'])}]")
+            lines.append(f"| `{s}` | {label} | " + " | ".join(fmt(b.get(k), f) for k, _, f in METRICS) + " | "
+                         + " | ".join(cells) + " |")
+    lines += ["", "What the shield trades: at the default margin it stops the robot often (the simulator ends an",
+              "episode after 1.5 s without progress: \"stuck\") and SR falls, while the normalised reward rises;",
+              "at margin 0 it finishes more episodes but passes people closer than the reward's 0.22 m, so the",
+              "too-close penalty lowers the normalised reward. Either way collisions fall by a factor of 3-10.",
+              "", "Margins tried on `validation` (the policy alone first):\n", "| margin | SR | CPM | NT (s) |",
+              "|---|---|---|---|"]
+    for tag in ["none"] + [p.stem.split("__")[1] for p in sorted(SHIELD.glob("validation__margin_*.json"))]:
+        v = _shield_run("validation", tag)
+        if v is not None:
+            lines.append(f"| {tag.replace('margin_', '')} | " + " | ".join(
+                fmt(v.get(k), f) for k, _, f in METRICS[:3]) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--trajectory", action="store_true", help="redraw the trajectory figure (runs one episode)")
@@ -362,6 +416,7 @@ def main(argv: list[str] | None = None) -> int:
         "![horizon](figures/horizon.png)\n",
         "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
         group_table(results, ["ratatouille_s0", "no_flip_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
+        "## The safety shield (shipped policy, paired)\n", shield_section(),
         "## Ratatouille among nine humans\n",
         "Circle (counter-clockwise), 3 static and 6 dynamic humans; the purple segments are the predicted",
         "3-step chunks every 2 s (`python experiments/report.py --trajectory`).",
@@ -372,6 +427,7 @@ def main(argv: list[str] | None = None) -> int:
         ".venv/bin/python experiments/reward_terms.py              # the reward-term table\n"
         ".venv/bin/python experiments/final_weights.py             # the checkpoint-selection table\n"
         ".venv/bin/python experiments/ship.py                      # models/ratatouille_cpu.pt and its card\n"
+        ".venv/bin/python experiments/shield_eval.py               # the safety shield's paired evaluations\n"
         ".venv/bin/python experiments/report.py --trajectory\n```\n",
     ]
     discussion = ROOT / "experiments" / "discussion.md"
