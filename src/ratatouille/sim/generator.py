@@ -921,21 +921,3 @@ def add_subcommand(sub) -> None:
                    help="copy this scenario file (or shipped suite) with fresh seeds from the reseed range")
     p.add_argument("--per-scenario", type=int, default=10, help="seeds per scenario with --reseed")
     p.set_defaults(func=cmd_scenes)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m ratatouille.sim.generator scenes ...`` without the ``ratatouille`` entry point."""
-    import sys
-
-    parser = argparse.ArgumentParser(prog="python -m ratatouille.sim.generator")
-    add_subcommand(parser.add_subparsers(dest="command", required=True))
-    args = parser.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
