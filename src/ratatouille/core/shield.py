@@ -139,7 +139,7 @@ class SafetyShield:
         step = unicycle_step(at_start, v, w, self.dt)[..., :2]               # (M, H, 2)
         start = np.cumsum(step, axis=1) - step                               # positions at each action's start
         tau = np.arange(1, k + 1) / k * self.dt                             # (k,) times within an action
-        sub = unicycle_step(np.repeat(at_start[:, :, None, :], k, axis=2), v[..., None], w[..., None], tau)
+        sub = unicycle_step(at_start[:, :, None, :], v[..., None], w[..., None], tau)   # broadcasts to (M, H, k)
         return (start[:, :, None, :] + sub[..., :2]).reshape(m, h * k, 2)
 
     def clearances(self, chunks: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
@@ -150,9 +150,11 @@ class SafetyShield:
         s = robot.shape[1]
         t = (np.arange(1, s + 1) * self.dt / self.config.substeps)[:, None, None]
         humans = pos[None] + t * vel[None]                                # (S, N, 2)
-        diff = robot[:, :, None, :] - humans[None]                        # (M, S, N, 2)
-        d2 = (diff * diff).sum(axis=-1).reshape(len(robot), -1).min(axis=1)
-        return np.sqrt(d2) - self.config.robot_radius - self.config.human_radius
+        # |r - h|^2 = |r|^2 + |h|^2 - 2 r.h: one product instead of an (M, S, N, 2) difference.
+        cross = np.einsum("msd,snd->msn", robot, humans)
+        d2 = (robot * robot).sum(-1)[:, :, None] + (humans * humans).sum(-1)[None] - 2.0 * cross
+        return np.sqrt(np.maximum(d2.reshape(len(robot), -1).min(axis=1), 0.0)) \
+            - self.config.robot_radius - self.config.human_radius
 
     # ------------------------------------------------------------------ the rule
     def decide(self, probabilities, chunks, state: PolicyState) -> ShieldDecision:
