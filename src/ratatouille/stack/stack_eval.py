@@ -106,7 +106,13 @@ def stack_eval_main(args) -> int:
     reference = expert_reference(chosen)
     rows = {"ROS stack": summarize(results, reference)}
     if args.compare:
+        from ratatouille.core.shield import ShieldConfig
+        from ratatouille.sim.drivers import PolicySpec
+
         rows["ratatouille eval (same policy)"] = evaluate(checkpoint, chosen, reference=reference)["overall"]
+        # The policy node runs its safety shield (on by default): the same rule in the simulator.
+        rows["eval, with the node's shield"] = evaluate(PolicySpec(checkpoint, shield=ShieldConfig()), chosen,
+                                                        reference=reference)["overall"]
     print()
     print(format_table(rows, f"{len(items)} episodes"))
     summary = {name: {k: m[k] for k in ("success_rate", "collisions_per_meter", "navigation_time",
