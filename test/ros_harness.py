@@ -55,6 +55,18 @@ def _param_arg(value) -> str:
     return str(value)
 
 
+def interrupt(proc: subprocess.Popen, timeout: float = 15.0) -> int:
+    """SIGINT ``proc`` (as Ctrl-C) if it still runs, kill it if it has not exited within ``timeout``;
+    returns its exit code."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+    try:
+        return proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return proc.wait()
+
+
 class NodeProcess:
     """A node module started as ``python -m ratatouille_nodes.<module>``; logs go to a file."""
 
@@ -84,15 +96,9 @@ class NodeProcess:
     def stop(self, timeout: float = 15.0) -> int:
         """SIGINT (as Ctrl-C), then kill if it does not exit within ``timeout`` (generous: a
         node busy with a backlog on a loaded machine takes seconds); returns the exit code."""
-        if self.alive():
-            self.proc.send_signal(signal.SIGINT)
-            try:
-                self.proc.wait(timeout)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        code = interrupt(self.proc, timeout)
         self._log.close()
-        return self.proc.returncode
+        return code
 
 
 class Probe:

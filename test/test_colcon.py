@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import ast
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -20,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from ros_harness import unique_domain
+from ros_harness import interrupt, unique_domain
 
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "ratatouille_nodes"
@@ -217,13 +216,7 @@ def test_installed_entry_points_start_and_stop_cleanly(workspace, tmp_path, node
             assert proc.poll() is None and ready in text, text[-3000:]
             assert f"[installed_{node}]: " in text          # rclpy's log lines carry the node's name
         finally:
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-            try:
-                code = proc.wait(20)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                code = proc.wait()
+            code = interrupt(proc, 20)
     assert code == 0, log.read_text()[-3000:]
     assert "Traceback" not in log.read_text()
 

@@ -4,7 +4,6 @@ the override mux started as the robot stack starts it, over DDS."""
 
 from __future__ import annotations
 
-import signal
 import subprocess
 import time
 from pathlib import Path
@@ -104,7 +103,7 @@ def test_robot_override_mux_over_dds(tmp_path):
 
     from ratatouille_msgs.msg import MuxStatus
     from ratatouille_nodes.common import RELIABLE_QOS, SENSOR_QOS
-    from ros_harness import Probe, ros_env, unique_domain
+    from ros_harness import Probe, interrupt, ros_env, unique_domain
 
     mux = next(n for n in load_stack(SET / "stack.yaml").nodes if n.name == "override_mux")
     domain = unique_domain()
@@ -146,11 +145,5 @@ def test_robot_override_mux_over_dds(tmp_path):
         assert drive_until(lambda m: not m.estop and m.active_source == "joystick"), log.read_text()
     finally:
         probe.close()
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-        try:
-            code = proc.wait(20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            code = proc.wait()
+        code = interrupt(proc, 20)
     assert code == 0, log.read_text()
