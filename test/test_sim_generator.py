@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from ratatouille.sim.generator import (FAMILIES, LAYOUTS, SEED_RANGES, GeneratorConfig, SceneGenerator,
-                                       _Placer, generate, main, seed_split, split_seeds)
+                                       _Placer, generate, seed_split, split_seeds)
+from ratatouille.cli import main
 from ratatouille.sim.mpc import PathTrackingMPC
 from ratatouille.sim.rollout import LocalPath, rollout
 from ratatouille.sim.scenarios import Scenario, dump_scenarios, episodes, load_scenarios, suite_path
