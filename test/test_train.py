@@ -63,7 +63,7 @@ def test_training_run_writes_everything_and_reduces_loss(dataset, tmp_path):
     for f in ("last.pt", "best.pt", "policy.pt", "train.csv", "eval.csv", "curves.png", "config.json"):
         assert (tmp_path / f).exists(), f
     rows = (tmp_path / "eval.csv").read_text().splitlines()[1:]
-    assert len(rows) == 60 and "perturb(0.3, reset)" in rows[0]
+    assert len(rows) == 60 and "perturb(0.3, reset to step 1)" in rows[0]
     # The exported policy holds the best weights (highest score = lowest validation loss).
     ckpt = read_checkpoint(tmp_path / "last.pt")
     policy = load_policy(tmp_path / "policy.pt")

@@ -39,6 +39,15 @@ class TrainConfig:
     best_metric : {"val_loss", "closed_loop"}
         What "best" means: lowest validation loss, or the highest closed-loop
         score on ``val_scenarios`` (needs the simulator).
+    val_scenarios : str
+        Scenario files for the closed-loop score, comma-separated (``name`` or
+        ``name:K`` for its first K scenarios), e.g. ``validation,generated_validation:54``.
+    best_margin : float
+        A challenger becomes "best" only if its score beats the incumbent's by more
+        than this: one closed-loop evaluation is noisy, and reset-to-best should not
+        keep restoring a lucky early network.
+    fused_optimizer : bool
+        Use the optimiser's fused kernel (one pass over all parameters; same update).
     eval_every, log_every, checkpoint_every : int
         Steps between evaluations, CSV rows and resumable checkpoints.
     val_fraction : float
@@ -67,6 +76,8 @@ class TrainConfig:
     best_metric: str = "val_loss"
     val_scenarios: str = ""
     val_episodes: int = 1
+    best_margin: float = 0.0
+    fused_optimizer: bool = True
     eval_every: int = 10_000
     log_every: int = 1_000
     checkpoint_every: int = 10_000
@@ -88,6 +99,8 @@ class TrainConfig:
             raise ValueError("perturb_alpha must be in [0, 1] and perturb_decay in (0, 1]")
         if self.perturb and self.perturb_period % self.eval_every:
             raise ValueError("perturb_period must be a multiple of eval_every (the best is known then)")
+        if self.best_margin < 0.0:
+            raise ValueError("best_margin must be >= 0")
         if not 0.0 <= self.val_fraction < 1.0:
             raise ValueError("val_fraction must be in [0, 1)")
 

@@ -226,6 +226,38 @@ class DemoDataset:
                 self.subset(torch.nonzero(is_val).flatten()))
 
 
+def merge_datasets(paths: Sequence[str | Path], out: str | Path) -> Path:
+    """Concatenate dataset files (same StateConfig and H_max) into one; episode ids must not repeat.
+
+    Used by resumable collection, which writes one file per shard of episodes.
+    """
+    parts = []
+    for p in paths:
+        with np.load(p, allow_pickle=False) as z:
+            parts.append({k: z[k] for k in z.files})
+    if not parts:
+        raise ValueError("no dataset files to merge")
+    metas = [json.loads(str(d.pop("meta"))) for d in parts]
+    if any(m != metas[0] for m in metas):
+        raise ValueError("cannot merge datasets with different formats, state configs or chunk lengths")
+    episodes = np.concatenate([np.unique(d["episode"]) for d in parts])
+    if len(np.unique(episodes)) != len(episodes):
+        raise ValueError("episode ids repeat across the files to merge")
+    merged = {}
+    for key in parts[0]:
+        if key == "human_offset":
+            base = np.cumsum([0] + [len(d["humans"]) for d in parts[:-1]])
+            merged[key] = np.concatenate([[0]] + [d[key][1:] + b for d, b in zip(parts, base)]).astype(np.int64)
+        else:
+            merged[key] = np.concatenate([d[key] for d in parts])
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp.npz")
+    np.savez_compressed(tmp, meta=np.array(json.dumps(metas[0])), **merged)
+    tmp.replace(out)
+    return out
+
+
 def _ragged_rows(starts: torch.Tensor, counts: torch.Tensor) -> torch.Tensor:
     total = int(counts.sum())
     if total == 0:

@@ -213,9 +213,15 @@ def cmd_collect(args: argparse.Namespace) -> int:
     from .collect import collect
     from .scenarios import load_scenarios
 
-    stats = collect(args.driver, load_scenarios(args.scenarios), args.out, repeats=args.repeats, seed=args.seed,
+    extra = []
+    if args.generated_train:
+        from .generator import generate
+        extra = generate("train", args.generated_train, first=args.generated_first)
+    scenarios = load_scenarios(args.scenarios) if args.repeats > 0 else []
+    stats = collect(args.driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
                     no_cw=args.no_cw, workers=args.workers, max_horizon=args.max_horizon,
-                    success_only=args.success_only, progress_bar=not args.no_progress)
+                    success_only=args.success_only, progress_bar=not args.no_progress, extra=extra,
+                    shard_dir=args.shards, shard_episodes=args.shard_episodes)
     print(f"kept {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
           f"expert actions {100 * stats['expert_share']:.1f}%, outcomes {stats['outcomes']}")
     print(json.dumps(stats))
@@ -268,7 +274,13 @@ def add_subcommands(sub) -> None:
     p = sub.add_parser("collect", help="simulated demonstrations into a dataset file")
     p.add_argument("--driver", choices=("expert", "mix"), default="mix")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
-    p.add_argument("--repeats", type=int, default=4, help="episodes per scenario")
+    p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")
+    p.add_argument("--generated-train", type=int, default=0, metavar="N",
+                   help="also N scenes of the generator's train split, one episode each at its own seed")
+    p.add_argument("--generated-first", type=int, default=0, help="index of the first generated train scene")
+    p.add_argument("--shards", metavar="DIR",
+                   help="resumable: write shards of episodes to DIR as they finish, skip those already there")
+    p.add_argument("--shard-episodes", type=int, default=100, help="episodes per shard (with --shards)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--no-cw", action="store_true", help="drop clockwise paths")
     p.add_argument("--workers", type=int, default=1)

@@ -9,12 +9,13 @@ episodes) is skipped, so demonstrations never replay an evaluation episode.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 
 from ratatouille.core.sources import SOURCE_EXPERT
-from ratatouille.learn.dataset import DatasetWriter
+from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
 from .evaluate import run_parallel
 from .scenarios import Scenario
@@ -33,18 +34,29 @@ def fresh_seeds(scenarios: list[Scenario], repeats: int, seed: int) -> list[Scen
 
 def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: int = 1, seed: int = 0,
             no_cw: bool = False, workers: int = 1, state_config: StateConfig = StateConfig(),
-            max_horizon: int = 5, success_only: bool = False, progress_bar: bool = False) -> dict:
+            max_horizon: int = 5, success_only: bool = False, progress_bar: bool = False,
+            fresh: bool = True, extra: list[Scenario] = (), shard_dir: str | Path | None = None,
+            shard_episodes: int = 100) -> dict:
     """Collect demonstrations into ``out`` (the core library's ``.npz`` dataset format).
 
     Parameters
     ----------
     driver : {"expert", "mix"}
     scenarios : list of Scenario
-        Scenario types; their seeds are replaced by fresh ones (see module doc).
+        Scenario types; their seeds are replaced by ``repeats`` fresh ones (see module doc)
+        unless ``fresh`` is False, when each listed seed is one episode.
     repeats : int
-        Episodes per scenario.
+        Episodes per scenario (with ``fresh``).
     no_cw : bool
         Drop clockwise circle paths (the paper's flip-augmentation analysis).
+    extra : list of Scenario
+        Scenarios run at their own listed seeds, after ``scenarios`` (the generator's
+        training scenes, whose seeds are already training seeds).
+    shard_dir : path, optional
+        Resumable collection: episodes are run ``shard_episodes`` at a time and each shard
+        is written there as it finishes; a rerun skips the shards already on disk (a shard
+        file is written atomically, so a killed run loses at most the shard in flight).
+        ``out`` is then the merge of every shard.
 
     Returns
     -------
@@ -54,30 +66,81 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
     """
     if driver not in ("expert", "mix"):
         raise ValueError(f"collect needs driver 'expert' or 'mix', got {driver!r}")
-    if repeats < 1:
-        raise ValueError("repeats must be >= 1")
-    chosen = [sc for sc in scenarios if not (no_cw and sc.clockwise)]
-    if not chosen:
+    if repeats < 1 or shard_episodes < 1:
+        raise ValueError("repeats and shard_episodes must be >= 1")
+    typed = [sc for sc in scenarios if not (no_cw and sc.clockwise)]
+    listed = [sc for sc in extra if not (no_cw and sc.clockwise)]
+    if not typed and not listed:
         raise ValueError("no scenarios left to collect from (all clockwise with --no-cw?)")
-    chosen = fresh_seeds(chosen, repeats, seed)
-    items = [(sc, s) for sc in chosen for s in sc.seeds]
+    typed = fresh_seeds(typed, repeats, seed) if fresh else typed
+    items = [(sc, s) for sc in typed + listed for s in sc.seeds]
+    if shard_dir is None:
+        writer, stats = _run_items(driver, items, range(len(items)), workers, state_config, max_horizon,
+                                   success_only, progress_bar)
+        if len(writer) == 0:
+            raise ValueError("no collision-free episodes to write")
+        stats["out"] = str(writer.save(out))
+    else:
+        stats = _collect_shards(driver, items, Path(shard_dir), Path(out), shard_episodes, workers,
+                                state_config, max_horizon, success_only, progress_bar)
+    stats.update(scenarios=len(typed) + len(listed), no_cw=no_cw)
+    return stats
+
+
+def _run_items(driver, items, ids, workers, state_config, max_horizon, success_only, progress_bar):
+    """Run ``items`` and add their kept episodes (ids from ``ids``) to a new writer."""
     results, logs = run_parallel(driver, items, workers, progress_bar=progress_bar, desc=f"collect {driver}",
                                  record_states=state_config)
     writer = DatasetWriter(state_config, max_horizon=max_horizon)
     kept, outcomes, expert_steps = 0, {}, 0
-    for i, r in enumerate(results):
+    for i, (r, episode_id) in enumerate(zip(results, ids)):
         outcomes[r.outcome] = outcomes.get(r.outcome, 0) + 1
         if r.outcome == "collision" or (success_only and not r.success):
             continue
         lg = logs[i]
         n = len(lg["states"])
-        times = np.arange(n) * chosen[0].sim.dt
-        writer.add_episode(lg["states"], lg["actions"], lg["sources"], times, episode_id=i)
+        times = np.arange(n) * items[i][0].sim.dt
+        writer.add_episode(lg["states"], lg["actions"], lg["sources"], times, episode_id=int(episode_id))
         kept += 1
         expert_steps += int(np.sum(lg["sources"] == SOURCE_EXPERT))
-    if len(writer) == 0:
+    return writer, {"episodes": len(items), "kept": kept, "samples": len(writer),
+                    "expert_steps": expert_steps, "outcomes": outcomes,
+                    "expert_share": expert_steps / max(len(writer), 1)}
+
+
+def _collect_shards(driver, items, shard_dir: Path, out: Path, shard_episodes, workers, state_config,
+                    max_horizon, success_only, progress_bar) -> dict:
+    from tqdm import tqdm
+
+    shard_dir.mkdir(parents=True, exist_ok=True)
+    starts = list(range(0, len(items), shard_episodes))
+    bar = tqdm(total=len(items), desc=f"collect {driver} (resumable)", disable=not progress_bar)
+    totals = {"episodes": 0, "kept": 0, "samples": 0, "expert_steps": 0, "outcomes": {}}
+    files = []
+    for k, start in enumerate(starts):
+        ids = range(start, min(start + shard_episodes, len(items)))
+        data_file, stats_file = shard_dir / f"shard_{k:05d}.npz", shard_dir / f"shard_{k:05d}.json"
+        if stats_file.exists():  # written after its data file: the shard is complete
+            stats = json.loads(stats_file.read_text())
+        else:
+            writer, stats = _run_items(driver, [items[i] for i in ids], ids, workers, state_config,
+                                       max_horizon, success_only, False)
+            stats["file"] = str(writer.save(data_file)) if len(writer) else None
+            tmp = stats_file.with_name(stats_file.name + ".tmp")
+            tmp.write_text(json.dumps(stats))
+            tmp.replace(stats_file)
+        if stats.get("file"):
+            files.append(data_file)
+        for key in ("episodes", "kept", "samples", "expert_steps"):
+            totals[key] += stats[key]
+        for o, c in stats["outcomes"].items():
+            totals["outcomes"][o] = totals["outcomes"].get(o, 0) + c
+        bar.update(len(ids))
+        bar.set_postfix(samples=totals["samples"])
+    bar.close()
+    if not files:
         raise ValueError("no collision-free episodes to write")
-    path = writer.save(out)
-    return {"out": str(path), "episodes": len(items), "kept": kept, "samples": len(writer),
-            "expert_share": expert_steps / len(writer), "outcomes": outcomes,
-            "scenarios": len(chosen), "no_cw": no_cw}
+    totals["out"] = str(merge_datasets(files, out))
+    totals["shards"] = len(starts)
+    totals["expert_share"] = totals["expert_steps"] / max(totals["samples"], 1)
+    return totals

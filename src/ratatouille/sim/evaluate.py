@@ -24,7 +24,7 @@ import numpy as np
 
 from .drivers import make_driver
 from .metrics import EpisodeResult, result_from_world, summarize, summarize_by
-from .scenarios import Scenario, episodes, load_scenarios
+from .scenarios import Scenario, episodes, load_scenario_set, load_scenarios
 from .world import World
 
 # Bump when the simulator, reward or expert change behaviour: cached expert references are keyed by it.
@@ -301,7 +301,7 @@ def closed_loop_score(policy, scenarios: list[Scenario] | str | Path = "validati
         ``reward``, ``normalized_reward`` (plus the other overall metrics).
     """
     if not isinstance(scenarios, list):
-        scenarios = load_scenarios(scenarios)
+        scenarios = load_scenario_set(str(scenarios))
     if episodes_per_scenario is not None:
         scenarios = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in scenarios]
     if reference is None:
@@ -319,7 +319,7 @@ def make_closed_loop_evaluator(scenarios: list[Scenario] | str | Path = "validat
     primary simulation metric), or the raw reward if there is no usable reference.
     """
     if not isinstance(scenarios, list):
-        scenarios = load_scenarios(scenarios)
+        scenarios = load_scenario_set(str(scenarios))
     if episodes_per_scenario is not None:
         scenarios = [sc.with_seeds(sc.seeds[:episodes_per_scenario]) for sc in scenarios]
     reference = expert_reference(scenarios, workers)

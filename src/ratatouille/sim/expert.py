@@ -53,6 +53,12 @@ class ExpertConfig:
     goal_bonus: float = 10.0   # reaching the goal ends the episode with nothing lost
     corridor_soft: float = 1.0  # m, deviation where a soft corridor cost starts
     smooth_weight: float = 0.3
+    # Label noise (docs/simulator.md "The expert's label noise"): the sampler is seeded by
+    # (episode seed, step), so a label does not depend on how many draws earlier steps made, and
+    # the final elites' mean competes with the best single sample (averaging out sampling luck).
+    step_seeded: bool = True
+    elite_mean: bool = True
+    elite_mean_tolerance: float = 1.0   # predicted reward the mean may give up (< one step of progress)
 
 
 class SamplingExpert:
@@ -71,6 +77,7 @@ class SamplingExpert:
         self.cfg = config
         self.sim = world.cfg
         self.rw = world.reward_cfg
+        self.seed = int(seed)
         self.rng = np.random.default_rng(seed)
         self.tracker = PathTrackingMPC(world.cfg, horizon=config.horizon)  # also the mix driver's MPC
         h, k = config.horizon, config.knots
@@ -85,6 +92,11 @@ class SamplingExpert:
         self.track_plan: np.ndarray | None = None  # the tracker's plan and its score, for the mix driver
         self.track_value = 0.0
         self.track_human_cost = 0.0
+
+    def reseed(self, seed: int) -> None:
+        """Use another sampler seed from now on (the label-noise measurement replans with several)."""
+        self.seed = int(seed)
+        self.rng = np.random.default_rng(seed)
 
     def _to_steps(self, knots: np.ndarray) -> np.ndarray:
         return np.clip(np.einsum("hk,bkc->bhc", self.interp, knots), self.lo, self.hi)
@@ -186,6 +198,8 @@ class SamplingExpert:
         tv, th = self.evaluate(world, track[None], preds, split=True)
         self.track_plan, self.track_value, self.track_human_cost = track, float(tv[0]), float(-th[0])
         pool = cand
+        if c.step_seeded:
+            self.rng = np.random.default_rng([self.seed, world.steps])
         for _ in range(c.iters):
             noise = self.rng.standard_normal((c.samples, c.knots, 2)) * std
             pool = np.concatenate([pool, mean + noise])
@@ -197,6 +211,11 @@ class SamplingExpert:
             elite = pool[order[: c.elites]]
             mean, std = elite.mean(axis=0), elite.std(axis=0) + 0.03
             pool = pool[order[: c.elites]]  # elites compete again next round
+        if c.elite_mean:
+            avg = np.clip(pool.mean(axis=0, keepdims=True), self.lo, self.hi)
+            val = self.evaluate(world, self._to_steps(avg), preds)[0]
+            if val >= best_val - c.elite_mean_tolerance:
+                best_val, best = val, avg[0]
         self.best_knots = best
         self.last_plan = self._to_steps(best[None])[0]
         self.last_value = float(best_val)

@@ -529,6 +529,33 @@ def dump_scenarios(scenarios: list[Scenario], out: str | Path, name: str | None 
     return out
 
 
+def load_scenario_set(spec: str) -> list[Scenario]:
+    """Scenarios from a comma-separated list of files or shipped names, each optionally ``name:K``
+    for its first K scenarios: ``"validation,generated_validation:54"``.
+
+    Raises
+    ------
+    ValueError
+        For an empty list, a bad count, or (from :func:`load_scenarios`) a bad file.
+    """
+    out: list[Scenario] = []
+    parts = [p.strip() for p in str(spec).split(",") if p.strip()]
+    if not parts:
+        raise ValueError(f"no scenario files in {spec!r}")
+    for part in parts:
+        name, sep, count = part.rpartition(":") if ":" in part and part.rsplit(":", 1)[1].isdigit() else (part, "", "")
+        scs = load_scenarios(name)
+        if sep:
+            if int(count) < 1:
+                raise ValueError(f"{part}: the count after ':' must be >= 1")
+            scs = scs[: int(count)]
+        out += scs
+    names = [sc.name for sc in out]
+    if len(set(names)) != len(names):
+        raise ValueError(f"{spec}: scenario names repeat across the files")
+    return out
+
+
 def episodes(scenarios: list[Scenario]) -> list[tuple[Scenario, int]]:
     """Every (scenario, seed) pair, in file order."""
     return [(sc, seed) for sc in scenarios for seed in sc.seeds]
