@@ -11,6 +11,13 @@ lands. Expert references (for the normalised reward) are cached in
 
     python experiments/run_study.py [--only NAME ...] [--max-runs N] [--workers 2] [--commit]
     python experiments/run_study.py --list
+    python experiments/run_study.py --study v2 [--parallel 2] ...   # experiments/study_v2.yaml
+
+Version 2 (``study_v2.yaml``): datasets may add the generator's training scenes and are
+collected resumably by shards, or are whole-episode subsets of another dataset; up to
+``--parallel`` runs train at once (one torch thread each: one per core); every run is scored
+on each evaluation set by ``ratatouille eval --json`` (intervals, per-episode rows for paired
+comparisons), and its result file holds those figures beside the training summary.
 """
 
 from __future__ import annotations
@@ -33,8 +40,20 @@ WORK = ROOT / "runs" / "study"
 os.environ.setdefault("RATATOUILLE_CACHE", str(ROOT / "experiments" / "cache"))
 
 
+def study_path(name: str) -> Path:
+    """``v2`` -> experiments/study_v2.yaml; a path stays a path; default the first study."""
+    if name in ("", "v1"):
+        return STUDY
+    if name.startswith("v") and name[1:].isdigit():
+        return ROOT / "experiments" / f"study_{name}.yaml"
+    return Path(name)
+
+
 def load_study(path: Path = STUDY) -> dict:
+    global RESULTS, WORK
     study = yaml.safe_load(path.read_text())
+    if study.get("version", 1) >= 2:
+        RESULTS, WORK = ROOT / study["results"], ROOT / study["work"]
     names = [r["name"] for r in study["runs"]]
     if len(set(names)) != len(names):
         raise ValueError(f"{path}: run names must be unique")
@@ -59,13 +78,40 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     print(f"[study] collecting dataset {name}: {spec}", flush=True)
     t0 = time.perf_counter()
-    stats = collect(spec["driver"], load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
-                    seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True)
+    if "subset_of" in spec:
+        stats = subset_dataset(dataset_path(spec["subset_of"]), path, spec["samples"], spec["seed"])
+    else:
+        extra = []
+        if spec.get("generated_train"):
+            from ratatouille.sim.generator import generate
+            extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0))
+        stats = collect(spec["driver"], load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
+                        seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
+                        extra=extra, progress_bar=True,
+                        shard_dir=WORK / "data" / f"{name}_shards" if extra else None)
     stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)))
     write_result(RESULTS / f"data_{name}.json", stats, commit, f"study: dataset {name}")
     print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
           f"expert share {stats['expert_share']:.1%}", flush=True)
     return path
+
+
+def subset_dataset(source: Path, out: Path, samples: int, seed: int) -> dict:
+    """Whole episodes of ``source``, drawn in a seeded order until ``samples`` are reached."""
+    import numpy as np
+    import torch
+    from ratatouille.learn.dataset import DemoDataset
+
+    data = DemoDataset.load(source)
+    episodes = torch.unique(data.episode)
+    order = episodes[torch.randperm(len(episodes), generator=torch.Generator().manual_seed(seed))]
+    counts = torch.stack([(data.episode == e).sum() for e in order])
+    keep = order[: int(torch.searchsorted(torch.cumsum(counts, 0), samples)) + 1]
+    index = torch.nonzero(torch.isin(data.episode, keep)).flatten()
+    data.subset(index).save(out)
+    src = data.source[index].numpy()
+    return {"episodes": int(len(keep)), "kept": int(len(keep)), "samples": int(len(index)),
+            "expert_share": float(np.mean(src == 1)), "subset_of": str(source.relative_to(ROOT))}
 
 
 def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:
@@ -107,6 +153,82 @@ def evaluate_run(run: dict, out: Path, scenarios: str, workers: int) -> dict:
             "checkpoint": str((out / "policy.pt").relative_to(ROOT))}
 
 
+def start_training(run: dict, schedule: str, data: Path, threads: int) -> subprocess.Popen:
+    """Version 2: a training run as a background process (its log in the run directory)."""
+    out = WORK / run["name"]
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "ratatouille.cli", "train", "--data", str(data), "--out", str(out),
+           "--preset", run["preset"], "--schedule", run.get("schedule", schedule), "--seed", str(run["seed"]),
+           "--threads", str(threads), "--no-progress"]
+    print(f"[study] training {run['name']}: {' '.join(cmd[3:])}", flush=True)
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
+    log = (out / "train.log").open("a")
+    return subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
+
+
+def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int) -> dict:
+    """Version 2: ``ratatouille eval --json`` on every evaluation set (intervals, per-episode rows)."""
+    checkpoint = out / "policy.pt"
+    evals, t0 = {}, time.perf_counter()
+    for name in sets:
+        dest = RESULTS / "evals" / f"{run['name']}__{name}.json"
+        if not dest.exists():
+            subprocess.run([sys.executable, "-m", "ratatouille.cli", "eval", "--checkpoint", str(checkpoint),
+                            "--scenarios", name, "--workers", str(workers), "--json", str(dest), "--no-progress"],
+                           cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+        doc = json.loads(dest.read_text())
+        evals[name] = {k: doc[k] for k in ("success_rate", "collisions_per_meter", "navigation_time",
+                                           "reward", "normalized_reward", "episodes", "ci") if k in doc}
+        evals[name]["outcomes"] = _count(e["outcome"] for e in doc["episodes"])
+        evals[name]["per_episode"] = str(dest.relative_to(ROOT))
+    summary = json.loads((out / "summary.json").read_text())
+    return {"run": run, "train": summary, "eval_s": time.perf_counter() - t0, "evals": evals,
+            "checkpoint": str(checkpoint.relative_to(ROOT))}
+
+
+def warm_validation_reference(study: dict, runs: list[dict], workers: int) -> None:
+    """Compute the expert's returns on the runs' validation scenes once, with every worker, before
+    the training processes (which would each compute them in one process) start."""
+    from ratatouille.learn.presets import make_config
+    from ratatouille.sim.evaluate import expert_reference
+    from ratatouille.sim.scenarios import load_scenario_set
+
+    for spec in {(r["preset"], r.get("schedule", study["schedule"])) for r in runs}:
+        cfg = make_config(*spec)
+        if cfg.best_metric == "closed_loop":
+            scenes = [sc.with_seeds(sc.seeds[: cfg.val_episodes]) for sc in load_scenario_set(cfg.val_scenarios)]
+            expert_reference(scenes, workers, progress_bar=True)
+
+
+def main_v2(study: dict, runs: list[dict], args) -> int:
+    """Train up to ``--parallel`` runs at once, then score each finished one on every set."""
+    todo = [r for r in runs if not (RESULTS / f"{r['name']}.json").exists()]
+    if args.max_runs is not None:
+        todo = todo[: args.max_runs]
+    sets = study["evaluation"]["scenarios"]
+    while todo:
+        batch, todo = todo[: args.parallel], todo[args.parallel:]
+        for run in batch:
+            ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
+        warm_validation_reference(study, batch, args.workers)
+        procs = []
+        for run in batch:
+            data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
+            procs.append((run, start_training(run, study["schedule"], data, args.threads)))
+        for run, proc in procs:
+            if proc.wait() != 0:
+                raise SystemExit(f"[study] training {run['name']} failed (see {WORK / run['name'] / 'train.log'})")
+        for run, _ in procs:
+            out = WORK / run["name"]
+            doc = evaluate_run_v2(run, out, sets, args.workers)
+            keep_curves(run["name"], out)
+            write_result(RESULTS / f"{run['name']}.json", doc, args.commit, f"study v2: {run['name']} result")
+            line = "; ".join(f"{n}: SR {e['success_rate']:.3f} CPM {e['collisions_per_meter']:.4f} "
+                             f"norm {e.get('normalized_reward') or float('nan'):.3f}" for n, e in doc["evals"].items())
+            print(f"[study] {run['name']}: {line}", flush=True)
+    return 0
+
+
 def keep_curves(name: str, out: Path) -> None:
     """Copy the run's evaluation log (validation loss and closed-loop score per evaluation) and
     curves next to its result, so the report's claims about training curves are checkable."""
@@ -133,15 +255,19 @@ def main(argv: list[str] | None = None) -> int:
                     help="torch threads for training (1: robust on a shared machine)")
     ap.add_argument("--commit", action="store_true", help="git-commit each result file as it lands")
     ap.add_argument("--list", action="store_true", help="show which runs are done and stop")
+    ap.add_argument("--study", default="", help="v2 (experiments/study_v2.yaml) or a study file; default the first")
+    ap.add_argument("--parallel", type=int, default=2, help="version 2: training runs at once (one per core)")
     args = ap.parse_args(argv)
 
-    study = load_study()
+    study = load_study(study_path(args.study))
     runs = [r for r in study["runs"] if not args.only or r["name"] in args.only]
     if args.list:
         for r in runs:
             done = (RESULTS / f"{r['name']}.json").exists()
             print(f"{'done' if done else 'todo':5s} {r['name']:24s} {r['preset']:20s} data={r['data']} seed={r['seed']}")
         return 0
+    if study.get("version", 1) >= 2:
+        return main_v2(study, runs, args)
     new = 0
     for run in runs:
         result_file = RESULTS / f"{run['name']}.json"

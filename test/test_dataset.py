@@ -67,3 +67,39 @@ def test_bad_files_give_clear_errors(tmp_path):
     with pytest.raises(ValueError, match="horizon 6 exceeds"):
         writer.add_episode(_episode(rng, 2), np.zeros((2, 2)), np.zeros(2), np.zeros(2), 0)
         DemoDataset.load(writer.save(tmp_path / "ok.npz")).batch(torch.tensor([0]), 6)
+
+
+def _write(tmp_path, name, rng, ids):
+    writer = DatasetWriter(max_horizon=3)
+    for i in ids:
+        states = _episode(rng, int(rng.integers(2, 6)))
+        writer.add_episode(states, rng.uniform(-1, 1, (len(states), 2)), np.zeros(len(states)),
+                           0.25 * np.arange(len(states)), i)
+    return writer.save(tmp_path / name)
+
+
+def test_merge_concatenates_samples_and_refuses_repeated_episodes(tmp_path):
+    from ratatouille.learn.dataset import merge_datasets
+
+    rng = np.random.default_rng(3)
+    a, b = _write(tmp_path, "a.npz", rng, [0, 1]), _write(tmp_path, "b.npz", rng, [2, 3, 4])
+    merged = DemoDataset.load(merge_datasets([a, b], tmp_path / "m.npz"))
+    da, db = DemoDataset.load(a), DemoDataset.load(b)
+    assert len(merged) == len(da) + len(db)
+    for part, index in ((da, torch.arange(len(da))), (db, len(da) + torch.arange(len(db)))):
+        got, want = merged.batch(index, 3), part.batch(torch.arange(len(part)), 3)
+        assert torch.equal(got[0].humans, want[0].humans) and torch.equal(got[0].human_len, want[0].human_len)
+        assert torch.equal(got[1], want[1]) and torch.equal(got[2], want[2])
+    with pytest.raises(ValueError, match="episode ids repeat"):
+        merge_datasets([a, a], tmp_path / "bad.npz")
+
+
+def test_subset_saves_and_loads_back(tmp_path):
+    rng = np.random.default_rng(4)
+    data = DemoDataset.load(_write(tmp_path, "a.npz", rng, [0, 1, 2]))
+    index = torch.nonzero(data.episode != 1).flatten()
+    back = DemoDataset.load(data.subset(index).save(tmp_path / "s.npz"))
+    assert back.episode.unique().tolist() == [0, 2] and len(back) == len(index)
+    got, want = back.batch(torch.arange(len(back)), 3), data.batch(index, 3)
+    assert torch.equal(got[0].humans, want[0].humans) and torch.equal(got[1], want[1])
+    assert torch.equal(back.source, data.source[index])

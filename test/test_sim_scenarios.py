@@ -187,3 +187,17 @@ def test_new_keys_round_trip_and_default_to_the_old_behaviour(tmp_path):
     assert a2.sim == a.sim and a2.reward == a.reward
     w1, w2 = World(a, 5), World(a2, 5)
     assert np.array_equal(w1.pos, w2.pos) and np.array_equal(w1.pose, w2.pose)
+
+
+def test_scenario_sets_join_files_and_cut_counts():
+    from ratatouille.sim.scenarios import load_scenario_set
+
+    both = load_scenario_set("validation, generated_validation:5")
+    assert len(both) == len(load_scenarios("validation")) + 5
+    assert [s.name for s in both[-5:]] == [s.name for s in load_scenarios("generated_validation")[:5]]
+    with pytest.raises(ValueError, match="repeat"):
+        load_scenario_set("validation,validation")
+    with pytest.raises(ValueError, match=">= 1"):
+        load_scenario_set("validation:0")
+    with pytest.raises(ValueError):
+        load_scenario_set(" , ")

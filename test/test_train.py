@@ -155,3 +155,30 @@ def test_ddp_two_processes_agree_with_one(dataset, tmp_path):
     diff = max(float((a[k] - b[k]).abs().max()) for k in a)
     assert diff < 1e-4, diff
     assert json.loads((tmp_path / "two" / "summary.json").read_text())["steps"] == 12
+
+
+def test_best_needs_a_margin_and_resets_log_the_restored_step(dataset, tmp_path):
+    # A scorer with a fixed sequence: +0.03 at step 2 is within the margin (incumbent kept),
+    # +0.2 at step 3 is not. Reset-to-best at step 2 must restore step 1's network.
+    scores = iter([0.10, 0.13, 0.30, 0.31])
+    cfg = make_config("ratatouille", "smoke", batch_size=16, steps=4, perturb_period=2, eval_every=1,
+                      best_metric="closed_loop", val_scenarios="validation", best_margin=0.05)
+    summary = train(cfg, dataset, tmp_path, progress=False, evaluator=lambda policy: {"score": next(scores)})
+    import csv
+    rows = list(csv.reader((tmp_path / "eval.csv").open()))[1:]
+    assert [r[4].split(" ")[0] if r[4] else "" for r in rows] == ["best", "perturb(0.3,", "best", ""]
+    assert "reset to step 1" in rows[1][4]
+    assert summary["best_step"] == 3 and float(rows[3][3]) == pytest.approx(0.30)
+
+
+def test_cpu_long_keeps_the_papers_total_weight_decay():
+    from ratatouille.sim.scenarios import load_scenario_set
+
+    long = make_config("ratatouille", "cpu_long")
+    paper = make_config("ratatouille", "paper")
+    assert long.lr * long.weight_decay * long.steps == pytest.approx(paper.lr * paper.weight_decay * paper.steps,
+                                                                     rel=1e-3)
+    assert long.perturb_decay_start / long.steps == 0.375 and long.perturb_period % long.eval_every == 0
+    assert 1e-4 < long.lr < 1e-3 and long.best_margin > 0
+    scenes = load_scenario_set(long.val_scenarios)
+    assert sum(len(sc.seeds[: long.val_episodes]) for sc in scenes) >= 108

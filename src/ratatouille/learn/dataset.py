@@ -178,6 +178,20 @@ class DemoDataset:
         fields["source"] = fields["source"].to(torch.int64)
         return cls(StateConfig(**meta["state_config"]), int(meta["max_horizon"]), **fields)
 
+    def save(self, path: str | Path) -> Path:
+        """Write this dataset (e.g. a :meth:`subset`) in the same file format, atomically."""
+        meta = {"format": FORMAT, "version": VERSION, "state_config": self.state_config.to_dict(),
+                "max_horizon": self.max_horizon}
+        arrays = {k: getattr(self, k).numpy() for k in self.__dataclass_fields__
+                  if k not in ("state_config", "max_horizon")}
+        arrays["source"] = arrays["source"].astype(np.uint8)
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp.npz")
+        np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
+        tmp.replace(path)
+        return path
+
     @property
     def num_humans(self) -> torch.Tensor:
         return self.human_offset[1:] - self.human_offset[:-1]

@@ -117,9 +117,12 @@ def _collect_shards(driver, items, shard_dir: Path, out: Path, shard_episodes, w
     bar = tqdm(total=len(items), desc=f"collect {driver} (resumable)", disable=not progress_bar)
     totals = {"episodes": 0, "kept": 0, "samples": 0, "expert_steps": 0, "outcomes": {}}
     files = []
-    for k, start in enumerate(starts):
+    for start in starts:
         ids = range(start, min(start + shard_episodes, len(items)))
-        data_file, stats_file = shard_dir / f"shard_{k:05d}.npz", shard_dir / f"shard_{k:05d}.json"
+        # Named by the items they hold, so growing the collection (more scenes) never mistakes
+        # an old, shorter last shard for a complete one.
+        stem = f"shard_{ids.start:06d}_{ids.stop:06d}"
+        data_file, stats_file = shard_dir / f"{stem}.npz", shard_dir / f"{stem}.json"
         if stats_file.exists():  # written after its data file: the shard is complete
             stats = json.loads(stats_file.read_text())
         else:

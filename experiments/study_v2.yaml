@@ -1,0 +1,37 @@
+# The sim-to-sim study at scale (issue 12): 100k-sample data, the cpu_long schedule, and every run
+# scored on the held-out test sets with intervals. `python experiments/run_study.py --study v2`
+# runs what is missing, two training runs at once (one per core), and resumes across sittings:
+# collection by shards, training from last.pt, a run whose result file exists is skipped.
+# "Best" (during training and for shipping) is judged on validation scenes only (cpu_long).
+version: 2
+work: runs/study_v2
+results: experiments/results/v2
+datasets:
+  # The frozen expert (step-seeded sampler, elite mean) on 1,250 generator train scenes and the
+  # suite's 27 scenario types at 8 fresh seeds each; goal-reaching episodes only.
+  expert100k: {driver: expert, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250}
+  # The 28k regime of the first study, cut from the same data by whole episodes, for the
+  # data-regime comparison (same expert, same scenes' mix, a quarter of the samples).
+  expert28k: {subset_of: expert100k, samples: 28000, seed: 0}
+  # The paper's data-collection mix (MPC + expert override) on the same scenes and seeds.
+  mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250}
+
+evaluation: {scenarios: [suite27_x10, generated_test]}
+
+schedule: cpu_long
+
+# Run order is priority order: the headline comparison first, then the ablations.
+runs:
+  - {name: ratatouille_s0,     preset: ratatouille,     data: expert100k, seed: 0}
+  - {name: base_s0,            preset: base,            data: expert100k, seed: 0}
+  - {name: ratatouille_s1,     preset: ratatouille,     data: expert100k, seed: 1}
+  - {name: base_s1,            preset: base,            data: expert100k, seed: 1}
+  - {name: ratatouille_s2,     preset: ratatouille,     data: expert100k, seed: 2}
+  - {name: base_s2,            preset: base,            data: expert100k, seed: 2}
+  - {name: no_perturbation_s0, preset: no_perturbation, data: expert100k, seed: 0}
+  - {name: no_flip_s0,         preset: no_flip,         data: expert100k, seed: 0}
+  - {name: adam_s0,            preset: adam,            data: expert100k, seed: 0}
+  - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
+  - {name: h1_s0,              preset: h1,              data: expert100k, seed: 0}
+  - {name: ratatouille_28k_s0, preset: ratatouille,     data: expert28k,  seed: 0}
+  - {name: ratatouille_mix_s0, preset: ratatouille,     data: mix100k,    seed: 0}
