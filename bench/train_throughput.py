@@ -32,7 +32,7 @@ from common import make_state
 from ratatouille.learn.dataset import DatasetWriter, DemoDataset
 from ratatouille.learn.presets import make_config
 from ratatouille.policy import RatatouillePolicy
-from ratatouille.learn.train import GlobalBatchSampler, _flip_targets, make_optimizer
+from ratatouille.learn.train import GlobalBatchSampler, flip_batch, make_optimizer
 
 
 def synthetic_dataset(path: Path, episodes: int, steps: int) -> Path:
@@ -77,7 +77,7 @@ def main() -> None:
     def load():
         idx, flips = sampler.next()
         states, target, mask = data.batch(idx, h)
-        return states.flipped(flips), _flip_targets(target, flips), mask
+        return (*flip_batch(states, target, flips), mask)
 
     def step(batch):
         loss = policy.loss(*batch)

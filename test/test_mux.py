@@ -401,3 +401,20 @@ def test_heartbeat_resuming_is_a_release():
     # a repeated release while unlocked is no release: fresh commands keep driving
     hb.estop(False, now=0.9)
     assert hb.output(0.9).active_source == "autonomous"
+
+
+def test_estop_initially_locked_holds_until_the_first_release():
+    """With estop_initially_locked the robot stays still before any e-stop message, whatever the
+    sources send; the default (unlocked) drives. (Ignoring the option must fail here.)"""
+    locked = OverrideMux(MuxConfig(estop_initially_locked=True))
+    free = OverrideMux()
+    for mux in (locked, free):
+        mux.autonomous(0.5, 0.1, now=0.0)
+        mux.joy(*joy_msg(lin=1.0), now=0.0)
+    out = locked.output(0.05)
+    assert (out.v, out.omega, out.estop, out.active_source) == (0.0, 0.0, True, "none")
+    assert free.output(0.05).active_source == "joystick"
+    locked.estop(False, now=0.1)
+    locked.joy(*joy_msg(lin=1.0), now=0.2)
+    out = locked.output(0.2)
+    assert out.active_source == "joystick" and not out.estop and out.v > 0.0

@@ -1,5 +1,6 @@
 """Policy network invariants, heads, overfitting and checkpoints."""
 
+import json
 import numpy as np
 import pytest
 import torch
@@ -263,3 +264,28 @@ def test_batched_network_matches_reference_computation(head, h):
         logits, chunks = reference_forward(policy, s)
         torch.testing.assert_close(out.logits[i], logits, atol=2e-5, rtol=1e-4)
         torch.testing.assert_close(out.chunks[i], chunks, atol=2e-5, rtol=1e-4)
+
+
+@pytest.mark.parametrize("case", ["version", "format", "config", "unexpected", "missing_file"])
+def test_checkpoint_refuses_each_kind_of_wrong_file(tmp_path, case):
+    """Each check of read_checkpoint / build_from_payload, one at a time (a removed check fails here)."""
+    payload = policy_payload(make("hybrid", 3))
+    path = tmp_path / "p.pt"
+    if case == "version":
+        payload["version"] = 2
+        expect = "p.pt: version 2, this code reads 1"
+    elif case == "format":
+        payload["format"] = "something-else"
+        expect = "p.pt: not a ratatouille-policy file"
+    elif case == "config":
+        payload["config"] = json.dumps({**json.loads(payload["config"]), "horizon": 99})
+        expect = "p.pt: invalid policy config .*horizon"
+    elif case == "unexpected":
+        payload["state_dict"]["encoder.extra.weight"] = torch.zeros(2)
+        expect = "p.pt: weights do not fit the network: unexpected encoder.extra.weight"
+    if case != "missing_file":
+        torch.save(payload, path)
+    else:
+        expect = "p.pt: no such checkpoint file"
+    with pytest.raises(CheckpointError, match=expect):
+        load_policy(path)

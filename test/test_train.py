@@ -182,3 +182,35 @@ def test_cpu_long_keeps_the_papers_total_weight_decay():
     assert 1e-4 < long.lr < 1e-3 and long.best_margin > 0
     scenes = load_scenario_set(long.val_scenarios)
     assert sum(len(sc.seeds[: long.val_episodes]) for sc in scenes) >= 108
+
+
+def test_flip_batch_mirrors_state_and_target_together():
+    """The trainer's flip: a flipped sample's target is the flipped action (omega negated, v kept);
+    unflipped samples are untouched. (Mirroring the states alone must fail here.)"""
+    import numpy as np
+    from ratatouille.core.state import collate_states
+    from ratatouille.learn.train import flip_batch
+    from synthetic import random_state
+
+    rng = np.random.default_rng(5)
+    states = collate_states([random_state(rng, 3), random_state(rng, 2)])
+    target = torch.tensor([[[0.5, 0.3], [0.6, -0.2]], [[0.4, 0.7], [0.2, 0.1]]])
+    which = torch.tensor([True, False])
+    got_states, got_target = flip_batch(states, target, which)
+    assert torch.equal(got_target[0], torch.tensor([[0.5, -0.3], [0.6, 0.2]]))
+    assert torch.equal(got_target[1], target[1])
+    mirrored = states.flipped()
+    for name in ("path", "robot_history", "command_history", "humans"):
+        assert torch.equal(getattr(got_states, name)[0], getattr(mirrored, name)[0]), name
+        assert torch.equal(getattr(got_states, name)[1], getattr(states, name)[1]), name
+    # Flipping twice is the identity, for the pair.
+    back_states, back_target = flip_batch(got_states, got_target, which)
+    assert torch.equal(back_target, target) and torch.equal(back_states.humans, states.humans)
+
+
+def test_training_refuses_a_dataset_built_for_another_state(dataset, tmp_path):
+    from ratatouille.core.state import StateConfig
+
+    cfg = make_config("ratatouille", "smoke", state=StateConfig(history_steps=5), batch_size=8)
+    with pytest.raises(ValueError, match="dataset state config .* differs from the policy's"):
+        train(cfg, dataset, tmp_path, progress=False)

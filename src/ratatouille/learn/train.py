@@ -147,6 +147,12 @@ def _flip_targets(target: torch.Tensor, which: torch.Tensor) -> torch.Tensor:
     return out
 
 
+def flip_batch(states: StateBatch, target: torch.Tensor, which: torch.Tensor) -> tuple[StateBatch, torch.Tensor]:
+    """Flip augmentation: the samples where ``which`` is True are mirrored left-right, the state
+    (y -> -y, headings and omega negated) and its target chunk (omega negated) together."""
+    return states.flipped(which), _flip_targets(target, which)
+
+
 def _write_csv(path: Path, header: list[str], rows: list[list], keep_upto: int | None = None) -> None:
     """Append rows; with ``keep_upto`` first drop rows past that step (exact resume)."""
     if keep_upto is not None and path.exists():
@@ -271,7 +277,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         idx, flips = idx[mine], flips[mine]
         states, target, mask = train_data.batch(idx, h)
         if cfg.flip:
-            states, target = states.flipped(flips), _flip_targets(target, flips)
+            states, target = flip_batch(states, target, flips)
         states, target, mask = states.to(dinfo.device), target.to(dinfo.device), mask.to(dinfo.device)
         t1 = time.perf_counter()
 
