@@ -184,3 +184,30 @@ def test_check_state_range_names_the_field():
     s.robot_history[0, 1] = 2 * POSITION_LIMIT
     with pytest.raises(ValueError, match="robot_history reach 2e\\+03"):
         check_state_range(s)
+
+
+def test_a_new_path_restarts_progress_from_a_global_projection():
+    """After 12 ticks along a straight path the progress hint is near 8 m; the next path starts
+    where the robot is. Its state must be built from a fresh projection (robot at s = 0 of
+    the new path, its first path node ahead at the robot), not from the old hint."""
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path(20.0))
+    for k in range(12):
+        t = k * DT
+        asm.update_pose(t, [0.7 * k, 0.0, 0.0])
+        got = asm.assemble(t)
+        assert got.ok, got.reason
+    assert got.s > 5.0
+    here = 0.7 * 11
+    # The new taught path: a 90-degree turn to the left starting at the robot.
+    new = straight_path(10.0)
+    new = type(new)(np.array([[here, 0.0]]) + new.points[:, ::-1])
+    asm.set_path(new)
+    t = 12 * DT
+    asm.update_pose(t, [here, 0.0, 0.0])
+    got = asm.assemble(t)
+    assert got.ok, got.reason
+    poses = np.array(got.inputs.robot_poses)
+    want, s = build_state(poses, [], new, got.inputs.commands, AssemblerConfig().state, s_hint=None)
+    np.testing.assert_array_equal(got.state.path, want.path)
+    assert got.s == s and s < 0.5
