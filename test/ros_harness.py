@@ -6,7 +6,6 @@ so nothing leaves loopback and tests never hear each other.
 
 from __future__ import annotations
 
-import itertools
 import os
 import signal
 import subprocess
@@ -16,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from domains import unique_domain  # noqa: F401 - re-exported for the tests
 from ratatouille.runtime.middleware import dds_environment
 
 dds_environment()   # the probe in this process uses the stack's Fast DDS profile too
@@ -23,21 +23,6 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-_counter = itertools.count()
-
-
-def unique_domain() -> int:
-    """A domain id unlikely to collide with another test of this run.
-
-    With ``ROS_DOMAIN_ID`` set, one of the ten ids of its decade (``83`` -> 80..89; 1..9 for
-    0..9), so runs that share a machine with their own ids stay apart; otherwise one in [1, 100].
-    """
-    given = os.environ.get("ROS_DOMAIN_ID", "")
-    if given.isdigit():
-        decade = int(given) // 10 * 10
-        ids = [d for d in range(decade, decade + 10) if d != 0]
-        return ids[(os.getpid() * 7 + next(_counter) * 3) % len(ids)]
-    return 1 + (os.getpid() * 7 + next(_counter) * 13) % 100
 
 
 def ros_env(domain: int, **extra: str) -> dict:

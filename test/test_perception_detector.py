@@ -15,7 +15,7 @@ from ratatouille.sim.scenarios import load_scenarios
 from ratatouille.sim.world import World
 from ratatouille.runtime.tracking import HumanTracker, TrackerConfig
 
-from ros_harness import ROOT
+from ratatouille import REPO_ROOT as ROOT
 
 MODEL = ROOT / "models" / "yolox_nano_person.pth"
 HELD_OUT_SEED = 7          # synth_data: training uses set 1, the model card set 9

@@ -198,6 +198,7 @@ def test_legacy_layout_parses_to_the_same_pixel_geometry():
         OusterMetadata.from_json(json.dumps(bad))
 
 
+@pytest.mark.external_data
 @pytest.mark.parametrize("name", ["os0_v230_lb", "os1_v230_lb"])
 def test_real_legacy_metadata_matches_its_current_layout(name):
     """Firmware 2.3.0 files (OS0-128, OS1-128) and ouster-sdk's re-serialisation of each in the
