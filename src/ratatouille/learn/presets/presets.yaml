@@ -73,15 +73,17 @@ schedules:
   cpu_long:   # the recipe at scale on the 2-core machine: two runs at once, one per core (docs/training.md)
     # lr between the paper's 1e-4 and the cpu schedules' 1e-3. Decoupled weight decay in total,
     # lr x wd x steps, is the paper's 1.0 (1e-4 x 5e-3 x 2M): 3e-4 x 0.0833 x 40k = 1.0.
-    # P = steps / 20, not the paper's steps / 40: a perturbed network needs enough absolute steps
-    # to recover (the cpu_p960 finding), and 20 cycles are still 4x the study's 5. D = 0.375 steps
-    # as in the paper. "Best" is judged on 108 validation episodes (validation.yaml's 54 and the
-    # first 54 generated validation scenes), and a challenger must beat the incumbent by more
-    # than best_margin, about half the noise of one such evaluation.
+    # P = steps / 10, not the paper's steps / 40: a perturbed network needs enough absolute
+    # training to recover and overtake the best (cpu_p960: 960 steps at lr 1e-3, about 3,200 at
+    # 3e-4). A first try with P = 2,000 trapped the run: every reset restored the step-1,000
+    # network, because 2,000 steps at 3e-4 never beat it by the margin (docs/results.md).
+    # D = 0.375 steps as in the paper. "Best" is judged on 108 validation episodes
+    # (validation.yaml's 54 and the first 54 generated validation scenes), and a challenger must
+    # beat the incumbent by more than best_margin.
     lr: 0.0003
     weight_decay: 0.0833
     steps: 40000
-    perturb_period: 2000
+    perturb_period: 4000
     perturb_decay_start: 15000
     eval_every: 1000
     log_every: 200
@@ -89,7 +91,7 @@ schedules:
     best_metric: closed_loop
     val_scenarios: validation,generated_validation:54
     val_episodes: 2
-    best_margin: 0.05
+    best_margin: 0.02
   smoke:  # for tests: a few steps, same ratios, validation loss as "best" (no simulator runs)
     steps: 40
     perturb_period: 1
