@@ -63,3 +63,46 @@ def test_bad_chunks_and_configs_are_rejected():
         ChunkExecutionConfig(mode="chunk")
     with pytest.raises(ValueError):
         ChunkExecutionConfig(ensemble_m=-1.0)
+
+
+def _ensemble():
+    return ChunkExecutor(ChunkExecutionConfig(mode="ensemble", ensemble_m=0.0, dt=0.25))
+
+
+@pytest.mark.parametrize("gap, kept", [(0.0, True), (0.2, True), (0.375, True), (0.376, False), (-0.01, False)])
+def test_gap_rule_at_its_boundaries(gap, kept):
+    """Older predictions count only while steps stay within 1.5 periods (0.375 s) and go forward;
+    a repeated stamp (gap 0) is a step, not a reset."""
+    ex = _ensemble()
+    ex.step(np.array([[1.0, 0.0], [1.0, 0.0]]), stamp=10.0)
+    got = ex.step(np.array([[0.0, 0.0], [0.0, 0.0]]), stamp=10.0 + gap)
+    np.testing.assert_allclose(got, [0.5, 0.0] if kept else [0.0, 0.0])
+
+
+def test_stamps_work_again_after_a_reset_and_large_times():
+    ex = _ensemble()
+    ex.step(np.ones((2, 2)), stamp=1.7e9)
+    ex.reset()
+    np.testing.assert_allclose(ex.step(np.zeros((2, 2)), stamp=1.7e9 + 0.25), [0.0, 0.0])
+    np.testing.assert_allclose(ex.step(np.ones((2, 2)), stamp=1.7e9 + 0.5), [0.5, 0.5])
+
+
+def test_integer_chunks_are_read_as_floats():
+    ex = _ensemble()
+    ex.step(np.array([[1, 0], [1, 0]]))
+    np.testing.assert_allclose(ex.step(np.array([[0, 1], [0, 1]])), [0.5, 0.5])
+
+
+@pytest.mark.parametrize("bad", [np.zeros((3, 3)), np.zeros((0, 2)), np.zeros(2)])
+def test_malformed_chunk_shapes_are_refused_with_the_shape(bad):
+    with pytest.raises(ValueError, match=r"action chunk must have shape \(H, 2\), got"):
+        _ensemble().step(bad)
+
+
+def test_bad_settings_name_the_setting():
+    with pytest.raises(ValueError, match="ensemble_m must be a finite number >= 0"):
+        ChunkExecutionConfig(ensemble_m=float("nan"))
+    with pytest.raises(ValueError, match="dt must be positive"):
+        ChunkExecutionConfig(dt=0.0)
+    with pytest.raises(ValueError, match="action chunk contains NaN or inf"):
+        _ensemble().step(np.array([[np.nan, 0.0]]))
