@@ -211,3 +211,73 @@ def test_a_new_path_restarts_progress_from_a_global_projection():
     want, s = build_state(poses, [], new, got.inputs.commands, AssemblerConfig().state, s_hint=None)
     np.testing.assert_array_equal(got.state.path, want.path)
     assert got.s == s and s < 0.5
+
+
+def test_progress_hint_keeps_the_robot_on_its_leg_of_a_hairpin():
+    """Out along y = 0 and back along y = 0.6: on the way back, drifting to y = 0.28 puts the
+    robot nearer the outbound leg. With the hint (the previous tick's arc length) it stays on
+    the return leg; a fresh global projection would jump 10 m back."""
+    from ratatouille.core.paths import PathPolyline
+
+    out = np.column_stack([np.linspace(0, 10, 51), np.zeros(51)])
+    back = np.column_stack([np.linspace(10, 0, 51), np.full(51, 0.6)])
+    path = PathPolyline(np.vstack([out, back[0:1] * [1, 0] + [0, 0.3], back]))
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(path)
+    # Drive out along y = 0 and back along y = 0.6, 0.5 m per tick.
+    trip = [(x, 0.0, 0.0) for x in np.arange(0.0, 10.0, 0.5)] + [(10.2, 0.3, np.pi / 2)]
+    trip += [(x, 0.6, np.pi) for x in np.arange(10.0, 3.9, -0.5)]
+    for k, pose in enumerate(trip):
+        asm.update_pose(k * DT, pose)
+        got = asm.assemble(k * DT)
+        assert got.ok, got.reason
+    s_before = got.s
+    k = len(trip)
+    asm.update_pose(k * DT, (3.6, 0.28, np.pi))
+    got = asm.assemble(k * DT)
+    assert got.ok and s_before > 15.0
+    assert got.s > 15.0, f"projected onto the outbound leg (s = {got.s:.2f})"
+    assert got.inputs.s_hint == s_before
+    want, s = build_state(got.inputs.robot_poses, [], path, got.inputs.commands, AssemblerConfig().state,
+                          s_hint=s_before)
+    np.testing.assert_array_equal(got.state.path, want.path)
+    # Histories stay bounded by the state's length, whatever the run time.
+    assert len(got.inputs.robot_poses) == AssemblerConfig().state.history_steps
+
+
+def test_a_refused_state_also_clears_the_progress_hint():
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path(20.0))
+    for k in range(4):
+        asm.update_pose(k * DT, [0.5 * k, 0.0, 0.0])
+        assert asm.assemble(k * DT).ok
+    asm.update_pose(4 * DT, [5e6, 0.0, 0.0])            # beyond the documented range: refused
+    assert not asm.assemble(4 * DT).ok
+    asm.update_pose(5 * DT, [2.5, 0.0, 0.0])
+    assert asm.assemble(5 * DT).inputs.s_hint is None
+
+
+def test_a_repeated_tick_time_is_not_a_reset_and_a_gap_of_exactly_the_limit_is_not_a_stall():
+    asm = StateAssembler(AssemblerConfig(require_tracks=False))
+    asm.set_path(straight_path())
+    asm.update_pose(0.0, [0.0, 0.0, 0.0])
+    asm.assemble(0.0)
+    asm.update_pose(0.25, [0.1, 0.0, 0.0])
+    first = asm.assemble(0.25)
+    assert asm.assemble(0.25).inputs.s_hint == first.s           # same time again: no reset
+    asm.update_pose(0.625, [0.2, 0.0, 0.0])
+    assert asm.assemble(0.625).state.robot_len == 4              # 0.375 s = 1.5 dt: kept
+
+
+@pytest.mark.parametrize("field", ["pose_timeout", "command_timeout", "tracks_timeout"])
+def test_each_timeout_must_be_positive(field):
+    with pytest.raises(ValueError, match="timeouts must be positive"):
+        AssemblerConfig(**{field: 0.0})
+
+
+def test_stale_tracks_reason_gives_their_age():
+    asm = StateAssembler()
+    asm.set_path(straight_path())
+    asm.update_tracks(1.0, {})
+    asm.update_pose(1.75, [0.0, 0.0, 0.0])
+    assert asm.assemble(1.75).reason == "tracks are stale (0.75 s old > 0.5 s)"
