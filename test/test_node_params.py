@@ -181,3 +181,13 @@ def test_detector_refuses_an_unsafe_checkpoint_in_one_line(tmp_path):
     line = _refusal(_start("detector", f"checkpoint:={evil}"))
     assert line.startswith(f"detector: refusing to start: checkpoint: {evil}: not a safe checkpoint: it pickles "), line
     assert "weights_only" not in line and "two options" not in line
+
+
+@pytest.mark.parametrize("module", ["override_mux", "policy"])
+def test_a_node_refuses_to_start_without_localhost_discovery(module):
+    # OFF (no discovery at all), never SUBNET: should the refusal break, the node still
+    # sends nothing beyond loopback.
+    env = {**ros_env(unique_domain()), "ROS_AUTOMATIC_DISCOVERY_RANGE": "OFF"}
+    result = subprocess.run([sys.executable, "-m", f"ratatouille_nodes.{module}"], env=env, cwd=ROOT,
+                            capture_output=True, text=True, timeout=180)
+    assert _refusal(result) == f"{module}: refusing to start: ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST"

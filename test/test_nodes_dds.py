@@ -50,17 +50,25 @@ def setups(tmp_path_factory):
     name = next(iter(payload["state_dict"]))
     payload["state_dict"][name] = torch.zeros(3, 7)
     torch.save(payload, bad)
+    # Loads (every shape fits) but answers NaN: the last layer's bias is NaN.
+    nan = tmp / "nan_output.pt"
+    broken = RatatouillePolicy(PolicyConfig(), torch.Generator().manual_seed(0))
+    with torch.no_grad():
+        broken.head.net[-1].bias.fill_(float("nan"))
+    save_policy(nan, broken)
     procs, probes = {}, {}
     try:
-        for key in ("state", "policy", "bad"):
+        for key in ("state", "policy", "bad", "nan"):
             (tmp / key).mkdir()
-        ds, dp, db = unique_domain(), unique_domain(), unique_domain()
+        ds, dp, db, dn = unique_domain(), unique_domain(), unique_domain(), unique_domain()
         procs["state"] = NodeProcess("state", ds, tmp / "state", params_file=ROOT / "params/state.yaml")
         procs["policy"] = NodeProcess("policy", dp, tmp / "policy", params_file=ROOT / "params/policy.yaml",
                                       params={"checkpoint": str(good)})
         procs["bad"] = NodeProcess("policy", db, tmp / "bad", params_file=ROOT / "params/policy.yaml",
                                    params={"checkpoint": str(bad)})
-        for key, domain in (("state", ds), ("policy", dp), ("bad", db)):
+        procs["nan"] = NodeProcess("policy", dn, tmp / "nan", params_file=ROOT / "params/policy.yaml",
+                                   params={"checkpoint": str(nan)})
+        for key, domain in (("state", ds), ("policy", dp), ("bad", db), ("nan", dn)):
             probes[key] = Probe(domain, name=f"probe_{key}")
         yield {"procs": procs, "probes": probes, "good": good, "bad_tensor": name}
     finally:
@@ -377,3 +385,18 @@ def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(
     log = proc.log()
     assert "policy not loaded, publishing only zero commands" in log
     assert setups["bad_tensor"] in log and "has shape (3, 7)" in log
+
+
+def test_policy_node_stops_on_a_model_output_with_nan(setups):
+    proc, probe = setups["procs"]["nan"], setups["probes"]["nan"]
+    pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
+    chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
+    _wait_matched(probe, [pub], proc)
+    for k in range(4):
+        pub.publish(_state_msg(probe, k)[0])
+        probe.spin_for(0.25)
+    assert probe.spin_until(lambda: len(cmds) >= 4, 5.0)
+    assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds)
+    assert chunks == [] and proc.alive()
+    assert probe.spin_until(lambda: "model output contains NaN or inf" in proc.log(), 5.0), proc.log()[-2000:]
