@@ -178,7 +178,8 @@ def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int) -> dict
                            cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
         doc = json.loads(dest.read_text())
         evals[name] = {k: doc[k] for k in ("success_rate", "collisions_per_meter", "navigation_time",
-                                           "reward", "normalized_reward", "episodes", "ci") if k in doc}
+                                           "reward", "normalized_reward", "ci") if k in doc}
+        evals[name]["episodes"] = len(doc["episodes"])
         evals[name]["outcomes"] = _count(e["outcome"] for e in doc["episodes"])
         evals[name]["per_episode"] = str(dest.relative_to(ROOT))
     summary = json.loads((out / "summary.json").read_text())

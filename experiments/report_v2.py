@@ -1,0 +1,134 @@
+"""The study at scale (experiments/study_v2.yaml) as a markdown section of docs/results.md.
+
+Every figure comes from experiments/results/v2/*.json (written by ``run_study.py --study v2``)
+and the per-episode files under experiments/results/v2/evals/: test-set scores with 95 %
+percentile-bootstrap intervals, and paired Base-vs-Ratatouille differences on the same
+episodes (``ratatouille compare``'s computation). ``experiments/report.py`` puts the section at
+the top of docs/results.md; ``python experiments/report_v2.py`` prints it.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "experiments"))
+
+from ratatouille.sim.metrics import fmt_interval, paired_difference, results_from_records  # noqa: E402
+
+STUDY = ROOT / "experiments" / "study_v2.yaml"
+RESULTS = ROOT / "experiments" / "results" / "v2"
+#: The issue's goals for the shipped policy: (set, metric, bound, direction).
+GOALS = [("suite27_x10", "success_rate", 0.90, ">="), ("suite27_x10", "collisions_per_meter", 0.010, "<="),
+         ("generated_test", "success_rate", 0.85, ">="), ("suite27_x10", "normalized_reward", 0.7, ">="),
+         ("generated_test", "normalized_reward", 0.7, ">=")]
+METRICS = [("success_rate", "SR", "{:.3f}"), ("collisions_per_meter", "CPM", "{:.4f}"),
+           ("navigation_time", "NT (s)", "{:.1f}"), ("normalized_reward", "norm.", "{:.3f}")]
+
+
+def load() -> tuple[dict, dict]:
+    import yaml
+
+    study = yaml.safe_load(STUDY.read_text())
+    results = {p.stem: json.loads(p.read_text()) for p in sorted(RESULTS.glob("*.json"))}
+    return study, results
+
+
+def episodes_of(path: str):
+    doc = json.loads((ROOT / path).read_text())
+    return results_from_records(doc["episodes"])
+
+
+def run_rows(study: dict, results: dict, sets: list[str]) -> list[str]:
+    head = "| run | preset | data | validation (best, step) | " + " | ".join(
+        f"{s}: {label}" for s in sets for _, label, _ in METRICS if label in ("SR", "CPM", "norm.")) + " | wall time |"
+    rows = [head, "|" + "---|" * (head.count("|") - 1)]
+    for run in study["runs"]:
+        r = results.get(run["name"])
+        if r is None:
+            rows.append(f"| {run['name']} | {run['preset']} | {run['data']} | not run yet |" + " |" * (3 * len(sets) + 1))
+            continue
+        t = r["train"]
+        cells = []
+        for s in sets:
+            e = r["evals"][s]
+            for key, label, fmt in METRICS:
+                if label in ("SR", "CPM", "norm."):
+                    cells.append(fmt_interval(e["ci"].get(key), fmt))
+        rows.append(f"| {run['name']} | {run['preset']} | {run['data']} | {t['best_score']:.3f} (step {t.get('best_step', '?')}) | "
+                    + " | ".join(cells) + f" | {t['elapsed_s'] / 60:.0f} min |")
+    return rows
+
+
+def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) -> list[str]:
+    rows = ["| B - A | set | episodes | SR | CPM | NT (s) | normalised reward | norm. interval excludes 0 |",
+            "|---|---|---|---|---|---|---|---|"]
+    for a, b in pairs:
+        if a not in results or b not in results:
+            rows.append(f"| {b} - {a} | | not run yet | | | | | |")
+            continue
+        for s in sets:
+            ra, ref_a = episodes_of(results[a]["evals"][s]["per_episode"])
+            rb, ref_b = episodes_of(results[b]["evals"][s]["per_episode"])
+            d = paired_difference(ra, rb, ref_a, ref_b)
+            cells = []
+            for key, _, fmt in METRICS:
+                x = d[key]
+                cells.append("-" if x["diff"] is None else fmt_interval(
+                    {"mean": x["diff"], "low": x["low"], "high": x["high"]}, "{:+" + fmt[2:]))
+            ex = d["normalized_reward"]["excludes_zero"]
+            rows.append(f"| {b} - {a} | {s} | {len(ra)} | " + " | ".join(cells) + f" | {'yes' if ex else 'no'} |")
+    return rows
+
+
+def goal_rows(result: dict) -> list[str]:
+    rows = ["| set | metric | goal | shipped policy [95% CI] | met | by how much |", "|---|---|---|---|---|---|"]
+    for s, key, bound, op in GOALS:
+        ci = result["evals"][s]["ci"][key]
+        v = ci["mean"]
+        met = v >= bound if op == ">=" else v <= bound
+        rows.append(f"| {s} | {key} | {op} {bound:g} | {fmt_interval(ci)} | {'yes' if met else 'no'} | "
+                    f"{'' if met else f'{abs(v - bound):.3g} short'} |")
+    return rows
+
+
+def section() -> str:
+    study, results = load()
+    sets = study["evaluation"]["scenarios"]
+    data_rows = ["| dataset | collection | episodes kept | samples | expert share |", "|---|---|---|---|---|"]
+    for name, spec in study["datasets"].items():
+        d = results.get(f"data_{name}")
+        what = ", ".join(f"{k} {v}" for k, v in spec.items())
+        data_rows.append(f"| {name} | {what} | " + (f"{d['kept']}/{d['episodes']} | {d['samples']:,} | {d['expert_share']:.1%} |"
+                                                    if d else "not collected yet | | |"))
+    done = [r["name"] for r in study["runs"] if r["name"] in results]
+    pairs = [(f"base_s{k}", f"ratatouille_s{k}") for k in range(3)]
+    parts = [
+        "## At scale: 100k samples, `cpu_long` (study v2)\n",
+        "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",
+        f"(resumable), schedule `{study['schedule']}` (docs/training.md). Runs done: {len(done)} of",
+        f"{len(study['runs'])}; the rest are listed as not run yet and fill in when the study resumes.",
+        "Every run is scored on the held-out test sets (`suite27_x10`: 270 episodes, `generated_test`:",
+        "500 scenes); \"best\" during training and the shipped checkpoint are chosen on validation scenes",
+        "only (the validation column: normalised reward on 108 validation episodes). Intervals: 95 %",
+        "percentile bootstrap over episodes (2,000 resamples, seed 0); the normalised reward is",
+        "against the frozen expert of docs/simulator.md.\n",
+        "### Data\n", "\n".join(data_rows), "",
+        "### Every run, on the test sets\n", "\n".join(run_rows(study, results, sets)), "",
+        "### Base vs Ratatouille, paired on the same episodes\n",
+        "\n".join(paired_rows(results, pairs, sets)), "",
+    ]
+    ship = ROOT / "models" / "ratatouille_cpu.json"
+    if ship.exists():
+        shipped = json.loads(ship.read_text())
+        if shipped.get("run") in results:
+            parts += ["### The shipped policy against the goals\n",
+                      f"`models/ratatouille_cpu.pt` is `{shipped['run']}` (chosen on validation).\n",
+                      "\n".join(goal_rows(results[shipped["run"]])), ""]
+    return "\n".join(parts)
+
+
+if __name__ == "__main__":
+    print(section())

@@ -1,0 +1,126 @@
+"""Ship the study-at-scale's Ratatouille checkpoint chosen on validation: models/ratatouille_cpu.pt.
+
+The rule (never a test set): among the finished ``ratatouille`` runs of experiments/study_v2.yaml
+on the 100k data, the highest "best" score of training, i.e. the normalised reward on the 108
+validation episodes its exported weights achieved. The card (models/ratatouille_cpu.md) is
+written from the run's result file, so every number in it comes from experiments/results/v2/;
+``models/ratatouille_cpu.json`` records which run was shipped (the report reads it). The
+previously shipped checkpoint is kept as ``models/ratatouille_cpu_v1.pt`` (older documents'
+figures refer to it).
+
+    python experiments/ship_v2.py
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report_v2 import GOALS, RESULTS, ROOT, goal_rows, load, paired_rows  # noqa: E402
+
+from ratatouille.policy import load_policy  # noqa: E402
+from ratatouille.policy.checkpoint import write_policy_contract  # noqa: E402
+from ratatouille.sim.metrics import fmt_interval  # noqa: E402
+
+MODEL = ROOT / "models" / "ratatouille_cpu.pt"
+CARD = ROOT / "models" / "ratatouille_cpu.md"
+RECORD = ROOT / "models" / "ratatouille_cpu.json"
+V1 = ROOT / "models" / "ratatouille_cpu_v1.pt"
+
+
+def candidates(study: dict, results: dict) -> list[dict]:
+    names = [r["name"] for r in study["runs"] if r["preset"] == "ratatouille" and r["data"] == "expert100k"]
+    return [results[n] for n in names if n in results]
+
+
+def main() -> int:
+    study, results = load()
+    runs = candidates(study, results)
+    if not runs:
+        print("no finished ratatouille run of study v2 yet")
+        return 1
+    best = max(runs, key=lambda r: r["train"]["best_score"])
+    if not V1.exists() and MODEL.exists():
+        shutil.copyfile(MODEL, V1)
+        shutil.copyfile(MODEL.with_suffix(".md"), V1.with_suffix(".md"))
+        write_policy_contract(V1, load_policy(V1).config)
+    shutil.copyfile(ROOT / best["checkpoint"], MODEL)
+    write_policy_contract(MODEL, load_policy(MODEL).config)
+    run, train = best["run"], best["train"]
+    RECORD.write_text(json.dumps({"run": run["name"], "checkpoint": best["checkpoint"],
+                                  "validation_score": train["best_score"], "best_step": train.get("best_step")},
+                                 indent=1) + "\n")
+    data = results[f"data_{run['data']}"]
+    spec = study["datasets"][run["data"]]
+    others = ", ".join(f"{r['run']['name']} {r['train']['best_score']:.3f}" for r in runs if r is not best) or "none yet"
+    sets = study["evaluation"]["scenarios"]
+    test_rows = ["| set | episodes | SR | CPM | NT (s) | normalised reward | outcomes |", "|---|---|---|---|---|---|---|"]
+    for s in sets:
+        e = best["evals"][s]
+        ci = e["ci"]
+        outcomes = ", ".join(f"{k} {v}" for k, v in sorted(e["outcomes"].items(), key=lambda kv: -kv[1]))
+        test_rows.append(f"| {s} | {e['episodes']} | {fmt_interval(ci['success_rate'], '{:.3f}')} | "
+                         f"{fmt_interval(ci['collisions_per_meter'], '{:.4f}')} | "
+                         f"{fmt_interval(ci['navigation_time'], '{:.1f}')} | "
+                         f"{fmt_interval(ci['normalized_reward'], '{:.3f}')} | {outcomes} |")
+    base = f"base_s{run['seed']}"
+    missed = [g for g in GOALS if not _met(best, g)]
+    CARD.write_text(f"""# Model card: `ratatouille_cpu.pt`
+
+The policy the main job and the policy node run: the full Ratatouille recipe (hybrid head with 3
+omega bins, H = 3, path embedding 16, AdamW, flip augmentation, weight perturbation with reset to
+best) trained by this project's trainer on simulated expert demonstrations. It is run
+`{run['name']}` of the study at scale (`experiments/study_v2.yaml`), chosen on validation by
+`experiments/ship_v2.py`. `ratatouille info models/ratatouille_cpu.pt` prints its config and
+provenance. The previous policy is `models/ratatouille_cpu_v1.pt` (its own card).
+
+## Data
+
+`{run['data']}`: the frozen expert (docs/simulator.md) on {spec.get('generated_train', 0):,} generator
+training scenes and the suite's 27 scenario types x {spec['repeats']} fresh seeds (seed {spec['seed']});
+goal-reaching episodes only: {data['kept']:,} of {data['episodes']:,} episodes, {data['samples']:,} samples.
+No test scene or seed is in it (docs/simulator.md, "Seed ranges").
+
+## Training
+
+`ratatouille train --preset ratatouille --schedule {study['schedule']} --seed {run['seed']} --threads 1`
+(docs/training.md, "The long CPU schedule"): {train['steps']:,} steps at batch 256, lr 3e-4, weight
+decay 0.0833, perturbation every 4,000 steps, "best" = normalised reward on 108 validation episodes
+every 1,000 steps with a 0.02 margin. Exported weights: step {train.get('best_step')}, validation
+normalised reward {train['best_score']:.3f}. Wall time: {train['elapsed_s'] / 60:.0f} min on the 2-core
+CPU machine, one thread, beside a second training run. Candidates it beat on validation: {others}.
+
+## Test sets (never used to choose; 95 % bootstrap intervals over episodes)
+
+{chr(10).join(test_rows)}
+
+## Against the goals
+
+{chr(10).join(goal_rows(best))}
+
+{"All goals are met." if not missed else f"{len(missed)} of {len(GOALS)} goals are missed; docs/results.md says by how much and what was tried."}
+
+## Against Base (same data, schedule and seed; paired, B - A)
+
+{chr(10).join(paired_rows(results, [(base, run['name'])], sets))}
+
+## Limits
+
+Trained on simulated ORCA crowds with ground-truth human positions; not validated on the robot or
+on perceived humans. The normalised reward is against the frozen expert of docs/simulator.md.
+""")
+    print(f"shipped {run['name']} -> {MODEL.relative_to(ROOT)} (validation {train['best_score']:.3f})")
+    return 0
+
+
+def _met(result: dict, goal) -> bool:
+    s, key, bound, op = goal
+    v = result["evals"][s]["ci"][key]["mean"]
+    return v >= bound if op == ">=" else v <= bound
+
+
+if __name__ == "__main__":
+    sys.exit(main())
