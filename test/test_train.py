@@ -214,3 +214,16 @@ def test_training_refuses_a_dataset_built_for_another_state(dataset, tmp_path):
     cfg = make_config("ratatouille", "smoke", state=StateConfig(history_steps=5), batch_size=8)
     with pytest.raises(ValueError, match="dataset state config .* differs from the policy's"):
         train(cfg, dataset, tmp_path, progress=False)
+
+
+def test_no_best_before_best_after_and_no_reset_without_a_best(dataset, tmp_path):
+    # Step 1 scores highest but comes before best_after = 3: it never becomes best, and the
+    # perturbation at step 2 perturbs the current weights (nothing to restore yet).
+    import csv
+    scores = iter([0.9, 0.1, 0.2, 0.3])
+    cfg = make_config("ratatouille", "smoke", batch_size=16, steps=4, perturb_period=2, eval_every=1,
+                      best_metric="closed_loop", val_scenarios="validation", best_after=3)
+    summary = train(cfg, dataset, tmp_path, progress=False, evaluator=lambda policy: {"score": next(scores)})
+    events = [r[4] for r in list(csv.reader((tmp_path / "eval.csv").open()))[1:]]
+    assert events == ["", "perturb(0.3, no best yet)", "best", "best"]
+    assert summary["best_step"] == 4 and summary["best_score"] == pytest.approx(0.3)

@@ -46,6 +46,11 @@ class TrainConfig:
         A challenger becomes "best" only if its score beats the incumbent's by more
         than this: one closed-loop evaluation is noisy, and reset-to-best should not
         keep restoring a lucky early network.
+    best_after : int
+        No network before this step can become "best" (and so none is restored by a reset):
+        an early network that scores well by luck in one noisy evaluation would otherwise be
+        restored at every perturbation and the run would never get past it. Until then a
+        perturbation perturbs the current weights.
     fused_optimizer : bool
         Use the optimiser's fused kernel (one pass over all parameters; same update).
     eval_every, log_every, checkpoint_every : int
@@ -77,6 +82,7 @@ class TrainConfig:
     val_scenarios: str = ""
     val_episodes: int = 1
     best_margin: float = 0.0
+    best_after: int = 0
     fused_optimizer: bool = True
     eval_every: int = 10_000
     log_every: int = 1_000
@@ -99,8 +105,8 @@ class TrainConfig:
             raise ValueError("perturb_alpha must be in [0, 1] and perturb_decay in (0, 1]")
         if self.perturb and self.perturb_period % self.eval_every:
             raise ValueError("perturb_period must be a multiple of eval_every (the best is known then)")
-        if self.best_margin < 0.0:
-            raise ValueError("best_margin must be >= 0")
+        if self.best_margin < 0.0 or self.best_after < 0:
+            raise ValueError("best_margin and best_after must be >= 0")
         if not 0.0 <= self.val_fraction < 1.0:
             raise ValueError("val_fraction must be in [0, 1)")
 

@@ -300,17 +300,19 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         if step % cfg.eval_every == 0 or step == cfg.steps:
             score, metrics = evaluate()
             event = ""
-            if score > best_score + cfg.best_margin:
+            if step >= cfg.best_after and score > best_score + cfg.best_margin:
                 best_score, best_state, event = score, copy.deepcopy(policy.state_dict()), "best"
                 best_step = step
                 if dinfo.main:
                     save_policy(out / "best.pt", policy, {"preset": cfg.preset, "step": step, **metrics})
             if cfg.perturb and step % cfg.perturb_period == 0 and step < cfg.steps:
+                reset = cfg.reset_to_best and best_step > 0      # nothing to restore before a best
                 alpha = periodic_perturbation(
                     policy, best_state, step, alpha=cfg.perturb_alpha, decay=cfg.perturb_decay,
                     decay_start=cfg.perturb_decay_start, period=cfg.perturb_period,
-                    reset_to_best=cfg.reset_to_best, seed=cfg.seed)
-                event += f" perturb({alpha:.4g}{f', reset to step {best_step}' if cfg.reset_to_best else ''})"
+                    reset_to_best=reset, seed=cfg.seed)
+                note = f", reset to step {best_step}" if reset else (", no best yet" if cfg.reset_to_best else "")
+                event += f" perturb({alpha:.4g}{note})"
             if dinfo.main:
                 _write_csv(out / "train.csv", TRAIN_HEADER, rows)
                 _write_csv(out / "eval.csv", EVAL_HEADER,

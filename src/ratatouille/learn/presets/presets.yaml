@@ -92,6 +92,10 @@ schedules:
     val_scenarios: validation,generated_validation:54
     val_episodes: 2
     best_margin: 0.02
+    # Best from step 8,000 on: with best from the start, the P = 4,000 run was trapped too, every
+    # reset restoring the step-1,000 network (its one lucky evaluation, -0.246, was not beaten
+    # by 0.02 in the next 3,000 steps, while validation loss fell 1.32 -> 1.20).
+    best_after: 8000
   smoke:  # for tests: a few steps, same ratios, validation loss as "best" (no simulator runs)
     steps: 40
     perturb_period: 1
