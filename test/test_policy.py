@@ -289,3 +289,27 @@ def test_checkpoint_refuses_each_kind_of_wrong_file(tmp_path, case):
         expect = "p.pt: no such checkpoint file"
     with pytest.raises(CheckpointError, match=expect):
         load_policy(path)
+
+
+def test_checkpoint_keeps_its_provenance_and_saves_into_new_folders(tmp_path):
+    from ratatouille.policy.checkpoint import checkpoint_meta
+
+    path = save_policy(tmp_path / "a" / "b" / "p.pt", make("hybrid", 3), {"preset": "ratatouille", "step": 7})
+    assert checkpoint_meta(path) == {"preset": "ratatouille", "step": 7}
+    assert checkpoint_meta(save_policy(tmp_path / "q.pt", make("hybrid", 3))) == {}
+    assert sorted(p.name for p in (tmp_path / "a" / "b").iterdir()) == ["p.pt", "p.state.json"]
+
+
+def test_checkpoint_without_weights_names_every_missing_tensor_joined_by_semicolons(tmp_path):
+    payload = policy_payload(make("hybrid", 3))
+    names = list(payload["state_dict"])
+    del payload["state_dict"]
+    torch.save(payload, tmp_path / "w.pt")
+    with pytest.raises(CheckpointError) as err:
+        load_policy(tmp_path / "w.pt")
+    text = str(err.value)
+    assert text.startswith(f"{tmp_path / 'w.pt'}: weights do not fit the network: missing {names[0]} ")
+    assert text.count("; missing ") == len(names) - 1
+    with pytest.raises(CheckpointError, match=r"config does not match the expected one: horizon: 3 != 2; "
+                                              r"omega_bins: 3 != 5"):
+        load_policy(save_policy(tmp_path / "c.pt", make("hybrid", 3)), expected=PolicyConfig(horizon=2, omega_bins=5))
