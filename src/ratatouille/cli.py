@@ -109,7 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--val-episodes", type=int, help="episodes per validation scenario")
     p.add_argument("--stop-at-step", type=int, help="pause at this step (resume later)")
     p.add_argument("--no-resume", action="store_true", help="ignore an existing last.pt")
-    p.add_argument("--threads", type=int, help="torch threads per process (default: torch's choice)")
+    p.add_argument("--threads", type=int, default=1,
+                   help="torch threads per process (default 1: on a shared machine one thread per process "
+                        "is several times faster than OpenMP threads waiting for each other; 0 = torch's choice)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_train)
 
