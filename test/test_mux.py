@@ -418,3 +418,52 @@ def test_estop_initially_locked_holds_until_the_first_release():
     locked.joy(*joy_msg(lin=1.0), now=0.2)
     out = locked.output(0.2)
     assert out.active_source == "joystick" and not out.estop and out.v > 0.0
+
+
+def test_dropped_messages_say_exactly_why():
+    """The event text for each kind of drop (what the node logs), with the numbers in it."""
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=10.0)
+    assert not mux.autonomous(0.5, 0.0, now=10.1, stamp=9.9)
+    assert mux.last_event == ("autonomous message dropped: out of order (stamp 9.900 s older than the last "
+                              "accepted 10.000 s)")
+    assert not mux.autonomous(0.5, 0.0, now=11.0, stamp=10.3)
+    assert mux.last_event == "autonomous message dropped: stale on arrival (stamp 0.700 s old, timeout 0.5 s)"
+    assert not mux.autonomous(0.5, 0.0, now=11.0, stamp=12.5)
+    assert mux.last_event == "autonomous message dropped: stamp 1.500 s in the future (tolerance 1.0 s)"
+    assert not mux.autonomous(0.5, 0.0, now=11.0, stamp=float("nan"))
+    assert mux.last_event == "autonomous message dropped: non-finite stamp nan"
+    mux.output(5.0)
+    assert mux.last_event == "time went backwards by 6.000 s (sim time reset?): all sources reset to stale"
+    assert mux.output(float("inf")).reason == "no usable time: zero"
+    assert mux.last_event == "ignored a non-finite time inf"
+
+
+def test_stamp_boundaries_are_inclusive_where_the_rule_says_within():
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=9.5)             # exactly the 0.5 s timeout: fresh
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=11.0)            # exactly 1.0 s ahead: accepted
+    assert not OverrideMux().autonomous(0.5, 0.0, now=10.0, stamp=11.001)
+    assert mux.autonomous(0.4, 0.0, now=10.0, stamp=11.0)            # a repeated stamp is not out of order
+    assert OverrideMux().autonomous(0.4, 0.0, now=10.0, stamp=0.0)   # 0 = unstamped: judged by receipt
+    assert OverrideMux().autonomous(0.4, 0.0, now=10.0, stamp=1.0) is False   # a real, old stamp
+
+
+def test_event_buffer_is_bounded_and_emptied_by_each_output():
+    mux = OverrideMux()
+    for k in range(100):
+        mux.autonomous(float("nan"), 0.0, now=1.0)
+    events = mux.output(1.0).events
+    assert len(events) == 32 and all("non-finite" in e for e in events)
+    assert mux.output(1.1).events == ()
+
+
+@pytest.mark.parametrize("kwargs", [{"autonomous_timeout": 0.0}, {"joy_timeout": 0.0}, {"v_max": 0.0, "v_min": 0.0},
+                                    {"omega_max": -0.1}, {"estop_timeout": -1.0}, {"v_min": 0.1}])
+def test_each_limit_is_checked(kwargs):
+    if kwargs == {"v_max": 0.0, "v_min": 0.0}:
+        MuxConfig(**kwargs)                                          # zero speed limits are legal (a parked robot)
+        MuxConfig(omega_max=0.0)
+        return
+    with pytest.raises(ValueError, match="must be|need v_min"):
+        MuxConfig(**kwargs)
