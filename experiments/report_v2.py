@@ -127,6 +127,14 @@ def section() -> str:
             parts += ["### The shipped policy against the goals\n",
                       f"`models/ratatouille_cpu.pt` is `{shipped['run']}` (chosen on validation).\n",
                       "\n".join(goal_rows(results[shipped["run"]])), ""]
+        elif shipped.get("kept") and "evals" in shipped:
+            parts += ["### The shipped policy against the goals\n",
+                      f"The shipped policy was **kept**: on the 108 validation episodes it scores "
+                      f"{shipped['validation_score']:.3f}, and the best study-v2 Ratatouille run "
+                      f"(`{shipped['best_candidate']}`) only {shipped['best_candidate_validation_score']:.3f} "
+                      "(`experiments/ship_v2.py` ships a new checkpoint only when it is better on validation). "
+                      "The kept policy on the test sets, against the frozen expert:\n",
+                      "\n".join(goal_rows(shipped)), ""]
     return "\n".join(parts)
 
 

@@ -2,7 +2,9 @@
 
 The rule (never a test set): among the finished ``ratatouille`` runs of experiments/study_v2.yaml
 on the 100k data, the highest "best" score of training, i.e. the normalised reward on the 108
-validation episodes its exported weights achieved. The card (models/ratatouille_cpu.md) is
+validation episodes its exported weights achieved; and only if that beats the policy shipped
+now, scored on the same 108 episodes. Otherwise the shipped policy stays and the card says why
+(a product must not get worse because a study ran). The card (models/ratatouille_cpu.md) is
 written from the run's result file, so every number in it comes from experiments/results/v2/;
 ``models/ratatouille_cpu.json`` records which run was shipped (the report reads it). The
 previously shipped checkpoint is kept as ``models/ratatouille_cpu_v1.pt`` (older documents'
@@ -43,6 +45,16 @@ def main() -> int:
         print("no finished ratatouille run of study v2 yet")
         return 1
     best = max(runs, key=lambda r: r["train"]["best_score"])
+    incumbent = shipped_validation_score(study)
+    if incumbent is not None and incumbent >= best["train"]["best_score"]:
+        print(f"kept {MODEL.relative_to(ROOT)}: its validation score {incumbent:.3f} is not beaten by "
+              f"{best['run']['name']} ({best['train']['best_score']:.3f})")
+        RECORD.write_text(json.dumps({"run": None, "kept": str(MODEL.relative_to(ROOT)),
+                                      "validation_score": incumbent, "best_candidate": best["run"]["name"],
+                                      "best_candidate_validation_score": best["train"]["best_score"]},
+                                     indent=1) + "\n")
+        score_kept_model(study)
+        return 0
     if not V1.exists() and MODEL.exists():
         shutil.copyfile(MODEL, V1)
         shutil.copyfile(MODEL.with_suffix(".md"), V1.with_suffix(".md"))
@@ -114,6 +126,40 @@ on perceived humans. The normalised reward is against the frozen expert of docs/
 """)
     print(f"shipped {run['name']} -> {MODEL.relative_to(ROOT)} (validation {train['best_score']:.3f})")
     return 0
+
+
+def score_kept_model(study: dict) -> None:
+    """The kept policy on the study's test sets, as a result file beside the runs' (for the report)."""
+    import subprocess
+
+    evals = {}
+    for name in study["evaluation"]["scenarios"]:
+        dest = RESULTS / "evals" / f"shipped__{name}.json"
+        if not dest.exists():
+            subprocess.run([sys.executable, "-m", "ratatouille.cli", "eval", "--checkpoint", str(MODEL), "--scenarios",
+                            name, "--workers", "2", "--json", str(dest), "--no-progress"], cwd=ROOT, check=True,
+                           stdout=subprocess.DEVNULL)
+        doc = json.loads(dest.read_text())
+        evals[name] = {k: doc[k] for k in ("success_rate", "collisions_per_meter", "navigation_time", "reward",
+                                           "normalized_reward", "ci")}
+        evals[name]["episodes"] = len(doc["episodes"])
+        evals[name]["per_episode"] = str(dest.relative_to(ROOT))
+    record = json.loads(RECORD.read_text())
+    record["evals"] = evals
+    RECORD.write_text(json.dumps(record, indent=1) + "\n")
+
+
+def shipped_validation_score(study: dict) -> float | None:
+    """The policy shipped now, scored by the trainer's own rule on the schedule's validation set."""
+    if not MODEL.exists() or (RECORD.exists() and json.loads(RECORD.read_text()).get("run")):
+        return None      # already a study-v2 checkpoint: its score is in its own result file
+    from ratatouille.learn.presets import make_config
+    from ratatouille.sim.evaluate import make_closed_loop_evaluator
+
+    cfg = make_config("ratatouille", study["schedule"])
+    score = make_closed_loop_evaluator(cfg.val_scenarios, cfg.val_episodes, workers=2)(str(MODEL))["score"]
+    print(f"shipped policy now: validation score {score:.3f}")
+    return float(score)
 
 
 def _met(result: dict, goal) -> bool:
