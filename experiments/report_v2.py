@@ -135,6 +135,9 @@ def section() -> str:
                       "(`experiments/ship_v2.py` ships a new checkpoint only when it is better on validation). "
                       "The kept policy on the test sets, against the frozen expert:\n",
                       "\n".join(goal_rows(shipped)), ""]
+    discussion = ROOT / "experiments" / "discussion_v2.md"
+    if discussion.exists():
+        parts += [discussion.read_text()]
     return "\n".join(parts)
 
 

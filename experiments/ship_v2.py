@@ -21,7 +21,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import os  # noqa: E402
+
 from report_v2 import GOALS, RESULTS, ROOT, goal_rows, load, paired_rows  # noqa: E402
+
+os.environ.setdefault("RATATOUILLE_CACHE", str(ROOT / "experiments" / "cache"))
 
 from ratatouille.policy import load_policy  # noqa: E402
 from ratatouille.policy.checkpoint import write_policy_contract  # noqa: E402
@@ -63,11 +67,15 @@ def main() -> int:
     write_policy_contract(MODEL, load_policy(MODEL).config)
     run, train = best["run"], best["train"]
     RECORD.write_text(json.dumps({"run": run["name"], "checkpoint": best["checkpoint"],
-                                  "validation_score": train["best_score"], "best_step": train.get("best_step")},
+                                  "validation_score": train["best_score"], "best_step": train.get("best_step"),
+                                  "replaced_validation_score": incumbent},
                                  indent=1) + "\n")
     data = results[f"data_{run['data']}"]
     spec = study["datasets"][run["data"]]
-    others = ", ".join(f"{r['run']['name']} {r['train']['best_score']:.3f}" for r in runs if r is not best) or "none yet"
+    others = [f"{r['run']['name']} {r['train']['best_score']:.3f}" for r in runs if r is not best]
+    if incumbent is not None:
+        others.append(f"the policy shipped before it, now `models/ratatouille_cpu_v1.pt`, {incumbent:.3f}")
+    others = ", ".join(others) or "none yet"
     sets = study["evaluation"]["scenarios"]
     test_rows = ["| set | episodes | SR | CPM | NT (s) | normalised reward | outcomes |", "|---|---|---|---|---|---|---|"]
     for s in sets:
