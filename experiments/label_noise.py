@@ -18,7 +18,7 @@ import numpy as np
 
 from ratatouille.sim.expert import ExpertConfig, SamplingExpert
 from ratatouille.sim.generator import generate
-from ratatouille.sim.scenarios import episodes, load_scenarios  # noqa: F401
+from ratatouille.sim.scenarios import episodes, load_scenarios
 from ratatouille.sim.world import World
 
 

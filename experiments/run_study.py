@@ -103,9 +103,9 @@ def subset_dataset(source: Path, out: Path, samples: int, seed: int) -> dict:
     from ratatouille.learn.dataset import DemoDataset
 
     data = DemoDataset.load(source)
-    episodes = torch.unique(data.episode)
-    order = episodes[torch.randperm(len(episodes), generator=torch.Generator().manual_seed(seed))]
-    counts = torch.stack([(data.episode == e).sum() for e in order])
+    episodes, sizes = torch.unique(data.episode, return_counts=True)
+    perm = torch.randperm(len(episodes), generator=torch.Generator().manual_seed(seed))
+    order, counts = episodes[perm], sizes[perm]
     keep = order[: int(torch.searchsorted(torch.cumsum(counts, 0), samples)) + 1]
     index = torch.nonzero(torch.isin(data.episode, keep)).flatten()
     data.subset(index).save(out)

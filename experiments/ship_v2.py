@@ -86,6 +86,8 @@ def main() -> int:
                          f"{fmt_interval(ci['collisions_per_meter'], '{:.4f}')} | "
                          f"{fmt_interval(ci['navigation_time'], '{:.1f}')} | "
                          f"{fmt_interval(ci['normalized_reward'], '{:.3f}')} | {outcomes} |")
+    from ratatouille.learn.presets import make_config
+    cfg = make_config(run["preset"], run.get("schedule", study["schedule"]))
     base = f"base_s{run['seed']}"
     missed = [g for g in GOALS if not _met(best, g)]
     CARD.write_text(f"""# Model card: `ratatouille_cpu.pt`
@@ -107,9 +109,9 @@ No test scene or seed is in it (docs/simulator.md, "Seed ranges").
 ## Training
 
 `ratatouille train --preset ratatouille --schedule {study['schedule']} --seed {run['seed']} --threads 1`
-(docs/training.md, "The long CPU schedule"): {train['steps']:,} steps at batch 256, lr 3e-4, weight
-decay 0.0833, perturbation every 4,000 steps, "best" = normalised reward on 108 validation episodes
-every 1,000 steps with a 0.02 margin. Exported weights: step {train.get('best_step')}, validation
+(docs/training.md, "The long CPU schedule"): {train['steps']:,} steps at batch {cfg.batch_size}, lr {cfg.lr:g}, weight
+decay {cfg.weight_decay:g}, perturbation every {cfg.perturb_period:,} steps, "best" = normalised reward on
+`{cfg.val_scenarios}` every {cfg.eval_every:,} steps from step {cfg.best_after:,}, with a {cfg.best_margin:g} margin. Exported weights: step {train.get('best_step')}, validation
 normalised reward {train['best_score']:.3f}. Wall time: {train['elapsed_s'] / 60:.0f} min on the 2-core
 CPU machine, one thread, beside a second training run. Candidates it beat on validation: {others}.
 

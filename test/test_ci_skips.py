@@ -13,7 +13,7 @@ def test_needs_a_model():
     pytest.skip("the shipped model is not in models/")
 
 @pytest.mark.external_data
-def test_reads_shared():
+def test_reads_data_beside_the_repository():
     pytest.skip("no real scans beside the repository")
 
 def test_fine():

@@ -370,8 +370,10 @@ def test_policy_node_shield_acts_on_a_person_walking_into_the_robot(setups):
     assert seen == 3 and "shield " in proc.log()
 
 
-def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(setups):
-    proc, probe = setups["procs"]["bad"], setups["probes"]["bad"]
+def _feed_states_expect_zeros(setups, key: str, commands: int):
+    """Four fresh states to the policy node ``key``; it stays up, publishes at least ``commands``
+    zero commands and no chunk. Returns the node process."""
+    proc, probe = setups["procs"][key], setups["probes"][key]
     pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
     cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
     chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
@@ -379,24 +381,19 @@ def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(
     for k in range(4):
         pub.publish(_state_msg(probe, k)[0])
         probe.spin_for(0.25)
-    assert probe.spin_until(lambda: len(cmds) >= 5, 5.0)
+    assert probe.spin_until(lambda: len(cmds) >= commands, 5.0)
     assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds)
     assert chunks == [] and proc.alive()
+    return proc, probe
+
+
+def test_policy_node_with_a_wrong_shape_checkpoint_stays_up_and_publishes_zeros(setups):
+    proc, _ = _feed_states_expect_zeros(setups, "bad", commands=5)
     log = proc.log()
     assert "policy not loaded, publishing only zero commands" in log
     assert setups["bad_tensor"] in log and "has shape (3, 7)" in log
 
 
 def test_policy_node_stops_on_a_model_output_with_nan(setups):
-    proc, probe = setups["procs"]["nan"], setups["probes"]["nan"]
-    pub = probe.node.create_publisher(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
-    cmds = probe.listen(TwistStamped, "/ratatouille/policy/cmd_vel", RELIABLE_QOS)
-    chunks = probe.listen(ActionChunk, "/ratatouille/policy/action_chunk", RELIABLE_QOS)
-    _wait_matched(probe, [pub], proc)
-    for k in range(4):
-        pub.publish(_state_msg(probe, k)[0])
-        probe.spin_for(0.25)
-    assert probe.spin_until(lambda: len(cmds) >= 4, 5.0)
-    assert all(c.twist.linear.x == 0.0 and c.twist.angular.z == 0.0 for c in cmds)
-    assert chunks == [] and proc.alive()
+    proc, probe = _feed_states_expect_zeros(setups, "nan", commands=4)
     assert probe.spin_until(lambda: "model output contains NaN or inf" in proc.log(), 5.0), proc.log()[-2000:]

@@ -100,16 +100,11 @@ class DatasetWriter:
         """Write the ``.npz`` file; returns its path."""
         if not self._states:
             raise ValueError("no samples to save")
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
         counts = np.array([s.num_humans for s in self._states], dtype=np.int64)
         t = self.state_config.history_steps
         humans = [s.humans for s in self._states if s.num_humans]
         lens = [s.human_len for s in self._states if s.num_humans]
-        meta = {"format": FORMAT, "version": VERSION, "state_config": self.state_config.to_dict(),
-                "max_horizon": self.max_horizon}
         arrays = dict(
-            meta=np.array(json.dumps(meta)),
             path=np.stack([s.path for s in self._states]).astype(np.float32),
             robot_history=np.stack([s.robot_history for s in self._states]).astype(np.float32),
             robot_len=np.array([s.robot_len for s in self._states], dtype=np.int64),
@@ -124,10 +119,7 @@ class DatasetWriter:
             source=np.concatenate(self._source),
             time=np.concatenate(self._time),
         )
-        tmp = path.with_name(path.name + ".tmp.npz")
-        np.savez_compressed(tmp, **arrays)
-        tmp.replace(path)  # atomic: a reader never sees half a file
-        return path
+        return _write_npz(path, _meta(self.state_config, self.max_horizon), arrays)
 
 
 @dataclass
@@ -180,17 +172,10 @@ class DemoDataset:
 
     def save(self, path: str | Path) -> Path:
         """Write this dataset (e.g. a :meth:`subset`) in the same file format, atomically."""
-        meta = {"format": FORMAT, "version": VERSION, "state_config": self.state_config.to_dict(),
-                "max_horizon": self.max_horizon}
         arrays = {k: getattr(self, k).numpy() for k in self.__dataclass_fields__
                   if k not in ("state_config", "max_horizon")}
         arrays["source"] = arrays["source"].astype(np.uint8)
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp.npz")
-        np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
-        tmp.replace(path)
-        return path
+        return _write_npz(path, _meta(self.state_config, self.max_horizon), arrays)
 
     @property
     def num_humans(self) -> torch.Tensor:
@@ -252,6 +237,9 @@ def merge_datasets(paths: Sequence[str | Path], out: str | Path) -> Path:
     if not parts:
         raise ValueError("no dataset files to merge")
     metas = [json.loads(str(d.pop("meta"))) for d in parts]
+    bad = [str(p) for p, m in zip(paths, metas) if m.get("format") != FORMAT or m.get("version") != VERSION]
+    if bad:
+        raise ValueError(f"not {FORMAT} v{VERSION} files: {', '.join(bad)}")
     if any(m != metas[0] for m in metas):
         raise ValueError("cannot merge datasets with different formats, state configs or chunk lengths")
     episodes = np.concatenate([np.unique(d["episode"]) for d in parts])
@@ -264,12 +252,22 @@ def merge_datasets(paths: Sequence[str | Path], out: str | Path) -> Path:
             merged[key] = np.concatenate([[0]] + [d[key][1:] + b for d, b in zip(parts, base)]).astype(np.int64)
         else:
             merged[key] = np.concatenate([d[key] for d in parts])
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp.npz")
-    np.savez_compressed(tmp, meta=np.array(json.dumps(metas[0])), **merged)
-    tmp.replace(out)
-    return out
+    return _write_npz(out, metas[0], merged)
+
+
+def _meta(state_config: StateConfig, max_horizon: int) -> dict:
+    return {"format": FORMAT, "version": VERSION, "state_config": state_config.to_dict(),
+            "max_horizon": max_horizon}
+
+
+def _write_npz(path: str | Path, meta: dict, arrays: dict) -> Path:
+    """Write ``meta`` and ``arrays`` as one dataset file; atomic: a reader never sees half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.npz")
+    np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
+    tmp.replace(path)
+    return path
 
 
 def _ragged_rows(starts: torch.Tensor, counts: torch.Tensor) -> torch.Tensor:

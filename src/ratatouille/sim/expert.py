@@ -60,6 +60,11 @@ class ExpertConfig:
     elite_mean: bool = True
     elite_mean_tolerance: float = 1.0   # predicted reward the mean may give up (< one step of progress)
 
+    def __post_init__(self) -> None:
+        tol = self.elite_mean_tolerance
+        if not (isinstance(tol, (int, float)) and np.isfinite(tol) and tol >= 0):
+            raise ValueError(f"elite_mean_tolerance must be a finite number >= 0, got {tol!r}")
+
 
 class SamplingExpert:
     """CEM planner maximising the DR-MPC reward with privileged human states.

@@ -543,9 +543,11 @@ def load_scenario_set(spec: str) -> list[Scenario]:
     if not parts:
         raise ValueError(f"no scenario files in {spec!r}")
     for part in parts:
-        name, sep, count = part.rpartition(":") if ":" in part and part.rsplit(":", 1)[1].isdigit() else (part, "", "")
+        name, _, count = part.rpartition(":")
+        if not (name and count.isdigit()):       # no count given (a path may hold ':' too)
+            name, count = part, ""
         scs = load_scenarios(name)
-        if sep:
+        if count:
             if int(count) < 1:
                 raise ValueError(f"{part}: the count after ':' must be >= 1")
             scs = scs[: int(count)]

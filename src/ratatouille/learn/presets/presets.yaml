@@ -76,7 +76,7 @@ schedules:
     # P = steps / 10, not the paper's steps / 40: a perturbed network needs enough absolute
     # training to recover and overtake the best (cpu_p960: 960 steps at lr 1e-3, about 3,200 at
     # 3e-4). A first try with P = 2,000 trapped the run: every reset restored the step-1,000
-    # network, because 2,000 steps at 3e-4 never beat it by the margin (docs/results.md).
+    # network, because 2,000 steps at 3e-4 never beat it by the margin (docs/training.md).
     # D = 0.375 steps as in the paper. "Best" is judged on 108 validation episodes
     # (validation.yaml's 54 and the first 54 generated validation scenes), and a challenger must
     # beat the incumbent by more than best_margin.
