@@ -13,6 +13,11 @@ The safety shield (:mod:`ratatouille.core.shield`) is timed beside the policy on
 ``with_shield_*`` the forward pass plus the decision, as the policy node runs them.
 Goal (shield): <= 0.5 ms added p99 at 30 humans.
 
+The policy node's two inference backends (:mod:`ratatouille.policy.inference`) are timed on the
+same states, call by call in turn: ``onnxruntime_*`` (the node's default) and ``torch_*`` (the
+reference backend's ``infer``: collate, forward, probabilities). Goal (issue 16): ONNX Runtime
+p99 <= 1.2 ms at 30 humans.
+
     python bench/policy_latency.py [--quick] [--checkpoint models/x.pt]
 """
 
@@ -27,6 +32,7 @@ import torch
 
 from common import make_state, percentiles
 from ratatouille.policy import PolicyConfig, RatatouillePolicy, load_policy
+from ratatouille.policy.inference import OnnxInference, TorchInference, export_onnx
 from ratatouille.policy.reference import reference_forward
 from ratatouille.core.shield import SafetyShield
 from ratatouille.core.state import collate_states
@@ -43,6 +49,18 @@ def time_calls(fn, reps: int, warmup: int = 10) -> list[float]:
     return out
 
 
+def time_in_turn(fns: dict, reps: int, warmup: int = 10) -> dict[str, list[float]]:
+    """Time each callable once per round, in turn, so a passing load weighs on each alike."""
+    out = {k: [] for k in fns}
+    for i in range(warmup + reps):
+        for k, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            if i >= warmup:
+                out[k].append(time.perf_counter() - t0)
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions")
@@ -56,6 +74,7 @@ def main() -> None:
     print(f"policy: head={policy.config.head} H={policy.config.horizon} threads=1 reps={reps}")
 
     shield = SafetyShield(dt=policy.config.state.dt)
+    backends = {"onnxruntime": OnnxInference(export_onnx(policy), policy.config), "torch": TorchInference(policy)}
 
     def node_step(state):
         """What the policy node runs per state: the forward pass, then the shield on every mode."""
@@ -64,9 +83,15 @@ def main() -> None:
         return shield.decide(out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64),
                              state)
 
-    single, shielded = {}, {}
+    single, shielded, backend_stats = {}, {}, {}
     for n in (0, 5, 15, 30):
         state = make_state(rng, n)
+        timed = time_in_turn({k: (lambda b=b: b.infer(state)) for k, b in backends.items()}, reps)
+        backend_stats[n] = {k: percentiles(v) for k, v in timed.items()}
+        o, t = backend_stats[n]["onnxruntime"], backend_stats[n]["torch"]
+        print(f"{n:2d} humans, node backends: onnxruntime p50 {o['p50_ms']:.3f} ms p99 {o['p99_ms']:.3f} ms; "
+              f"torch p50 {t['p50_ms']:.3f} ms p99 {t['p99_ms']:.3f} ms (x{t['p50_ms'] / o['p50_ms']:.2f} p50, "
+              f"x{t['p99_ms'] / o['p99_ms']:.2f} p99)")
         fast = percentiles(time_calls(lambda: policy.predict_action_chunk(state), reps))
         base = percentiles(time_calls(lambda: reference_forward(policy, state), max(reps // 10, 20), 3))
         single[n] = {**fast, "baseline_p50_ms": base["p50_ms"], "speedup_p50": base["p50_ms"] / fast["p50_ms"]}
@@ -102,7 +127,16 @@ def main() -> None:
                "shield_p99_ms_30_humans": shielded[30]["shield_p99_ms"],
                "with_shield_p99_ms_30_humans": shielded[30]["with_shield_p99_ms"],
                "shield_p99_ms": {str(n): v["shield_p99_ms"] for n, v in shielded.items()},
-               "goal_shield_p99_le_0_5ms": shielded[30]["shield_p99_ms"] <= 0.5}
+               "goal_shield_p99_le_0_5ms": shielded[30]["shield_p99_ms"] <= 0.5,
+               "onnxruntime_p50_ms": {str(n): v["onnxruntime"]["p50_ms"] for n, v in backend_stats.items()},
+               "onnxruntime_p99_ms": {str(n): v["onnxruntime"]["p99_ms"] for n, v in backend_stats.items()},
+               "torch_backend_p50_ms": {str(n): v["torch"]["p50_ms"] for n, v in backend_stats.items()},
+               "torch_backend_p99_ms": {str(n): v["torch"]["p99_ms"] for n, v in backend_stats.items()},
+               "onnxruntime_speedup_p50_30_humans": backend_stats[30]["torch"]["p50_ms"]
+               / backend_stats[30]["onnxruntime"]["p50_ms"],
+               "onnxruntime_speedup_p99_30_humans": backend_stats[30]["torch"]["p99_ms"]
+               / backend_stats[30]["onnxruntime"]["p99_ms"],
+               "goal_onnxruntime_p99_le_1_2ms": backend_stats[30]["onnxruntime"]["p99_ms"] <= 1.2}
     print(json.dumps(summary))
 
 

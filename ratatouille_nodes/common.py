@@ -25,7 +25,7 @@ dds_environment()
 import rclpy  # noqa: E402
 from rcl_interfaces.msg import ParameterDescriptor  # noqa: E402
 from rclpy.exceptions import ParameterException  # noqa: E402
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor, SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,  # noqa: E402
                        qos_profile_sensor_data)
@@ -205,7 +205,10 @@ def run_node(make_node: Callable[[], Node], argv: list[str] | None = None,
         if run is not None:
             code = run(node)
         else:
-            executor = SingleThreadedExecutor()
+            # A node whose callbacks sit in separate callback groups (the policy node: inference
+            # apart from its watchdog) says how many may run at once.
+            threads = int(getattr(node, "executor_threads", 1))
+            executor = MultiThreadedExecutor(num_threads=threads) if threads > 1 else SingleThreadedExecutor()
             executor.add_node(node)
             executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -63,8 +63,16 @@ class DetectorParams:
         Objectness x person score, in [0, 1].
     nms_iou : float
         OpenCV NMS overlap, in (0, 1].
-    torch_threads : int
-        The node shares the CPU with the stack.
+    backend : str
+        Network backend: ``onnxruntime`` (default, about 2x faster) or ``torch`` (the reference);
+        see :mod:`ratatouille.perception.detector`.
+    threads : int
+        Inference threads: the node shares the CPU with the stack.
+    sensor_rows, sensor_columns : int
+        The sensor's image size (beams x columns per scan, e.g. OS0-128 in 1024x10: 128 x 1024):
+        the network is built for it at start-up, so the first scan with metadata of that size
+        does not wait for it. Metadata of another size still works (built on arrival, logged);
+        0 x 0 builds nothing ahead.
     reflec_topic, range_topic, metadata_topic, detections_topic : str
     frame_id : str
         Frame of the detections (their label); positions are in the sensor frame, ``os_sensor``.
@@ -83,7 +91,10 @@ class DetectorParams:
     channels: str = ""
     score_threshold: float = 0.4
     nms_iou: float = 0.45
-    torch_threads: int = 1
+    backend: str = "onnxruntime"
+    threads: int = 1
+    sensor_rows: int = 128
+    sensor_columns: int = 1024
     reflec_topic: str = topics.REFLEC_IMAGE
     range_topic: str = topics.RANGE_IMAGE
     metadata_topic: str = topics.OUSTER_METADATA
@@ -103,8 +114,13 @@ class DetectorParams:
             raise ValueError(f"score_threshold must be in [0, 1], got {self.score_threshold}")
         if not 0.0 < self.nms_iou <= 1.0:
             raise ValueError(f"nms_iou must be in (0, 1], got {self.nms_iou}")
-        if self.torch_threads < 1:
-            raise ValueError(f"torch_threads must be >= 1, got {self.torch_threads}")
+        if self.backend not in ("onnxruntime", "torch"):
+            raise ValueError(f"backend must be onnxruntime or torch, got {self.backend!r}")
+        if self.threads < 1:
+            raise ValueError(f"threads must be >= 1, got {self.threads}")
+        if self.sensor_rows < 0 or self.sensor_columns < 0 or (self.sensor_rows == 0) != (self.sensor_columns == 0):
+            raise ValueError(f"sensor_rows x sensor_columns must both be > 0 (or both 0: none), "
+                             f"got {self.sensor_rows} x {self.sensor_columns}")
         if not (math.isfinite(self.pair_tolerance) and self.pair_tolerance >= 0.0):
             raise ValueError(f"pair_tolerance must be >= 0 s, got {self.pair_tolerance}")
         if not (math.isfinite(self.pair_window) and self.pair_window > 0.0):
@@ -143,9 +159,10 @@ class DetectorNode(Node):
         if p.channels and p.channels not in CHANNEL_MODES:
             raise ParameterError("channels", f"unknown channel mode {p.channels!r}: \"\" (the checkpoint's) or "
                                              f"one of {CHANNEL_MODES}")
-        torch.set_num_threads(p.torch_threads)
+        torch.set_num_threads(p.threads)
         self._metadata_cls, self._metadata_error = OusterMetadata, MetadataError
-        kwargs = {"score_threshold": p.score_threshold, "nms_iou": p.nms_iou}
+        kwargs = {"score_threshold": p.score_threshold, "nms_iou": p.nms_iou, "backend": p.backend,
+                  "threads": p.threads}
         if p.channels:
             kwargs["channels"] = p.channels
         try:
@@ -157,6 +174,14 @@ class DetectorNode(Node):
             if not reason.startswith(str(p.checkpoint)):
                 reason = f"{p.checkpoint}: {reason}"
             raise ParameterError("checkpoint", reason) from None
+        if p.sensor_rows:
+            t0 = time.monotonic()
+            try:
+                self.detector.prepare(p.sensor_rows, p.sensor_columns)
+            except ValueError as exc:
+                raise ParameterError("sensor_rows", str(exc)) from None
+            self.get_logger().info(f"network ({p.backend}) built for {p.sensor_rows} x {p.sensor_columns} "
+                                   f"images in {time.monotonic() - t0:.1f} s")
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
         self._last_error: dict[str, float] = {}
@@ -191,8 +216,8 @@ class DetectorNode(Node):
             return
         t0 = time.monotonic()
         try:
-            self.detector.set_metadata(meta)    # traces and freezes the network for this image size
-        except (ValueError, RuntimeError, MemoryError) as exc:
+            self.detector.set_metadata(meta)    # builds the network for this size unless built already
+        except Exception as exc:  # noqa: BLE001 - torch's and ONNX Runtime's errors alike
             # The parser's bounds should make this unreachable; input never ends the node.
             first = (str(exc).splitlines() or [type(exc).__name__])[0]
             self._error("metadata", f"sensor metadata for {meta.height} x {meta.width} images ({meta.lidar_mode}) "

@@ -2,7 +2,9 @@
 
 Subscribes to `/ratatouille/state` (ratatouille_msgs/PolicyState); for each fresh, well-formed
 state it runs the model loaded from `checkpoint` (a policy file, see
-:func:`ratatouille.policy.load_policy`), lets the safety shield
+:func:`ratatouille.policy.load_policy`) on the inference `backend` (:mod:`ratatouille.policy.inference`:
+`onnxruntime` by default, from the `.onnx` exported beside the checkpoint or exported at start-up;
+`torch`, the training code, as the reference), lets the safety shield
 (:class:`ratatouille.core.shield.SafetyShield`, parameters `shield.*`, on by default) pick the
 most probable candidate chunk that keeps `shield.margin` from the state's humans (slowed down, or
 a stop, when none does), turns it into this step's command with
@@ -15,6 +17,10 @@ mode, its probability rank, its predicted clearance, whether the shield interven
 of K x H row-major, the K probabilities, `selected` the executed mode or K when the shield stopped;
 what the markers node draws; `candidates_topic: ""` turns it off).
 
+Threads: inference and the watchdog sit in separate callback groups of a two-thread executor,
+so a state's inference never waits behind the watchdog's timer; one lock orders what they share
+(the plan, the last good stamp, the command publisher).
+
 Safety: a watchdog (`watchdog_rate_hz`) publishes a zero command whenever the latest good
 state is older than `state_timeout` (0.5 s, its header stamp against the node clock) or none
 has arrived; a malformed state, a model output with NaN/inf, or a checkpoint that cannot be
@@ -26,9 +32,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import threading
+
 import numpy as np
-import torch
 from geometry_msgs.msg import TwistStamped
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, ShieldStatus
 
@@ -37,8 +45,8 @@ from ratatouille.core.chunk_execution import MODES, ChunkExecutionConfig, ChunkE
 from ratatouille.core.contract import SHIPPED_POLICY
 from ratatouille.core.messages import policy_state_from_msg, stamp_seconds
 from ratatouille.core.shield import SafetyShield, ShieldConfig
-from ratatouille.core.state import collate_states, empty_state
-from ratatouille.policy import load_policy
+from ratatouille.core.state import empty_state
+from ratatouille.policy.inference import BACKENDS, load_inference
 
 from .common import RELIABLE_QOS, declare_config, node_now, run_node
 
@@ -48,12 +56,14 @@ class PolicyNodeParams:
     """The node's parameters; the period comes from the checkpoint (its state contract)."""
 
     checkpoint: str = SHIPPED_POLICY
+    backend: str = "onnxruntime"        # or "torch" (ratatouille.policy.inference)
+    onnx_file: str = ""                 # "" = the .onnx beside the checkpoint (checked by hash)
     execution_mode: str = "receding"    # or "ensemble" (ratatouille.core.chunk_execution)
     ensemble_m: float = 0.1
     state_timeout: float = 0.5
     watchdog_rate_hz: float = 20.0
     frame_id: str = "base_link"
-    torch_threads: int = 1
+    threads: int = 1                    # inference threads (the node shares two cores with the stack)
     state_topic: str = topics.STATE
     cmd_topic: str = topics.POLICY_COMMAND
     chunk_topic: str = topics.POLICY_CHUNK
@@ -69,22 +79,24 @@ class PolicyNodeParams:
             raise ValueError(f"state_timeout must be > 0, got {self.state_timeout}")
         if not self.watchdog_rate_hz > 0:
             raise ValueError(f"watchdog_rate_hz must be > 0, got {self.watchdog_rate_hz}")
-        if self.torch_threads < 1:
-            raise ValueError(f"torch_threads must be >= 1, got {self.torch_threads}")
+        if self.backend not in BACKENDS:
+            raise ValueError(f"backend must be one of {BACKENDS}, got {self.backend!r}")
+        if self.threads < 1:
+            raise ValueError(f"threads must be >= 1, got {self.threads}")
 
 
 class PolicyNode(Node):
     NAME = "policy"
+    executor_threads = 2    # inference and the watchdog, each in its own callback group
 
     def __init__(self):
         super().__init__(self.NAME)
         p = self.p = declare_config(self, PolicyNodeParams)
         shield_config = declare_config(self, ShieldConfig, prefix="shield.")
-        torch.set_num_threads(p.torch_threads)
         self.policy = None
         self.load_error = ""
         try:
-            self.policy = load_policy(p.checkpoint)
+            self.policy = load_inference(p.checkpoint, p.backend, p.threads, p.onnx_file or None)
         except Exception as exc:   # CheckpointError and anything else: stay up, publish zeros
             self.load_error = f"{exc.__class__.__name__}: {exc}"
             self.get_logger().error(f"policy not loaded, publishing only zero commands: {self.load_error}")
@@ -93,9 +105,10 @@ class PolicyNode(Node):
             # The first forward passes are slow (allocations, kernel selection): pay for them now,
             # not on the first state while the robot waits.
             for _ in range(3):
-                self.policy.predict_action_chunk(empty_state(c.state))
+                self.policy.infer(empty_state(c.state))
             s = c.state
-            self.get_logger().info(f"policy loaded from {p.checkpoint}: head {c.head}, H = {c.horizon}, "
+            self.get_logger().info(f"policy loaded from {p.checkpoint} on {self.policy.name}: head {c.head}, "
+                                   f"H = {c.horizon}, "
                                    f"execution {p.execution_mode}; expects states every {s.dt} s with "
                                    f"{s.history_steps} history steps and {s.path_nodes_behind} + "
                                    f"{s.path_nodes_ahead} path nodes every {s.path_spacing} m")
@@ -114,8 +127,11 @@ class PolicyNode(Node):
         self.shield_pub = self.create_publisher(ShieldStatus, p.shield_topic, RELIABLE_QOS)
         self.candidates_pub = (self.create_publisher(ActionChunk, p.candidates_topic, RELIABLE_QOS)
                                if p.candidates_topic else None)
-        self.create_subscription(PolicyStateMsg, p.state_topic, self._on_state, RELIABLE_QOS)
-        self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog)
+        self.lock = threading.Lock()
+        self.create_subscription(PolicyStateMsg, p.state_topic, self._on_state, RELIABLE_QOS,
+                                 callback_group=MutuallyExclusiveCallbackGroup())
+        self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog,
+                          callback_group=MutuallyExclusiveCallbackGroup())
 
     # ------------------------------------------------------------------ helpers
     def _publish(self, v: float, omega: float) -> None:
@@ -147,25 +163,31 @@ class PolicyNode(Node):
     # ------------------------------------------------------------------ callbacks
     def _on_state(self, msg: PolicyStateMsg) -> None:
         if self.policy is None:
-            self._publish(0.0, 0.0)
+            with self.lock:
+                self._publish(0.0, 0.0)
             self.get_logger().error(f"no policy loaded ({self.load_error}): zero command",
                                     throttle_duration_sec=2.0)
             return
         stamp = stamp_seconds(msg.header.stamp)
         age = node_now(self) - stamp
         if age > self.p.state_timeout:
-            self._stop("stale", f"state is stale ({age:.2f} s old > {self.p.state_timeout} s)")
+            with self.lock:
+                self._stop("stale", f"state is stale ({age:.2f} s old > {self.p.state_timeout} s)")
             return
         try:
             state = policy_state_from_msg(msg)
             state.validate(self.policy.config.state)
         except ValueError as exc:
-            self._stop("malformed", f"malformed state: {exc}")
+            with self.lock:
+                self._stop("malformed", f"malformed state: {exc}")
             return
-        with torch.inference_mode():
-            out = self.policy(collate_states([state]))
-            probs = out.probs[0].cpu().numpy().astype(np.float64)
-            modes = out.chunks[0].cpu().numpy().astype(np.float64)      # every candidate (K, H, 2)
+        # Inference runs outside the lock: the watchdog may check the clock meanwhile.
+        probs, modes = self.policy.infer(state)          # every candidate (K,), (K, H, 2)
+        with self.lock:
+            self._act(msg, stamp, state, probs, modes)
+
+    def _act(self, msg: PolicyStateMsg, stamp: float, state, probs: np.ndarray, modes: np.ndarray) -> None:
+        """The shield, the executor and the publications of one state's model output (under the lock)."""
         sel = int(np.argmax(probs))
         if not (np.all(np.isfinite(modes)) and np.all(np.isfinite(probs))):
             self._stop("nan", "model output contains NaN or inf")
@@ -215,6 +237,10 @@ class PolicyNode(Node):
         self.shield_pub.publish(s)
 
     def _on_watchdog(self) -> None:
+        with self.lock:
+            self._check_freshness()
+
+    def _check_freshness(self) -> None:
         if self.policy is None:
             self._publish(0.0, 0.0)
             self.get_logger().error(f"no policy loaded ({self.load_error}): zero command",

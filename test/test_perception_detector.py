@@ -97,3 +97,47 @@ def test_tracks_from_detections_follow_the_people(detector):
     assert tracked.mean() >= 0.9, summary
     assert np.percentile(errors[tracked], 90) < 0.2, summary
     assert np.median(errors[tracked]) < 0.1, summary
+
+
+def test_backends_agree_on_the_conformance_vector():
+    """The official conformance vector (test/data/yolox) through ONNX Runtime and torch."""
+    from ratatouille.perception.detector import _onnx_runner
+    from ratatouille.perception.yolox import YOLOX, load_yolox_state_dict, yolox_config
+
+    z = np.load(ROOT / "test" / "data" / "yolox" / "yolox_nano_vector.npz")
+    sd = {k[3:]: torch.from_numpy(z[k]) for k in z.files if k.startswith("sd/")}
+    model = load_yolox_state_dict(YOLOX(yolox_config("nano")), sd).eval()
+    x = torch.from_numpy(z["input"])
+    with torch.no_grad():
+        ref = model(x).numpy()[0]
+    out = _onnx_runner(model, x, threads=1)(x)
+    assert out.shape == ref.shape == z["output"].shape[1:]
+    assert np.abs(out - ref).max() < 1e-4
+    assert np.abs(out - z["output"][0]).max() < 1e-4
+
+
+def test_backends_find_the_same_people():
+    renderer = make_renderer(1024)
+    frames = make_frames(HELD_OUT_SEED, 6, renderer)
+    found = {}
+    for backend in ("onnxruntime", "torch"):
+        det = PersonDetector.from_checkpoint(MODEL, score_threshold=0.3, backend=backend)
+        det.set_metadata(renderer.meta)
+        found[backend] = [det.detect(f.reflec, f.range) for f in frames]
+    assert sum(len(d.boxes) for d in found["torch"]) >= 6
+    for a, b in zip(found["onnxruntime"], found["torch"]):
+        assert a.boxes.shape == b.boxes.shape
+        np.testing.assert_allclose(a.boxes, b.boxes, atol=1e-3)
+        np.testing.assert_allclose(a.scores, b.scores, atol=1e-4)
+        np.testing.assert_allclose(a.positions, b.positions, atol=1e-3)
+
+
+def test_network_prepared_ahead_is_not_rebuilt_when_metadata_arrives():
+    renderer = make_renderer(1024)
+    det = PersonDetector.from_checkpoint(MODEL)
+    det.prepare(renderer.meta.height, renderer.meta.width)
+    built = det._runners[renderer.meta.height, renderer.meta.width]
+    det.set_metadata(renderer.meta)
+    assert det._net is built and len(det._runners) == 1
+    with pytest.raises(ValueError, match="not a multiple of the network stride"):
+        det.prepare(100, 1024)

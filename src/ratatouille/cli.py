@@ -7,6 +7,7 @@
 ``ratatouille extract`` / ``collect-bags`` / ``replay`` / ``bag-check``   bags (docs/bags.md)
 ``ratatouille scenes``   procedural scenes (the generator, docs/simulator.md)
 ``ratatouille contract`` write the state contract beside a policy checkpoint
+``ratatouille export-onnx``  export a policy checkpoint for ONNX Runtime (the policy node's backend)
 ``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
 ``ratatouille collect``  simulated demonstrations into a dataset
@@ -79,6 +80,15 @@ def _cmd_contract(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_export_onnx(args: argparse.Namespace) -> int:
+    from .policy.inference import load_inference, write_onnx
+
+    path = write_onnx(args.checkpoint, args.out)
+    session = load_inference(args.checkpoint, "onnxruntime", onnx_file=path)    # checks it loads and matches
+    print(f"{path}: from {args.checkpoint} (SHA-256 {session.checkpoint_sha256[:12]})")
+    return 0
+
+
 def _cmd_info(args: argparse.Namespace) -> int:
     from .policy.checkpoint import read_checkpoint
 
@@ -125,6 +135,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("contract", help="write the state contract (NAME.state.json) beside a policy checkpoint")
     p.add_argument("checkpoint")
     p.set_defaults(func=_cmd_contract)
+
+    p = sub.add_parser("export-onnx", help="export a policy checkpoint to ONNX beside it (NAME.onnx)")
+    p.add_argument("checkpoint")
+    p.add_argument("--out", help="where to write it (default: beside the checkpoint)")
+    p.set_defaults(func=_cmd_export_onnx)
 
     from ratatouille.bags.cli import add_check_subcommand as add_bag_check
     from ratatouille.bags.cli import add_subcommand as add_extract

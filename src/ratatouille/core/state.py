@@ -343,10 +343,10 @@ _BATCH_FIELDS = ("path", "robot_history", "robot_len", "command_history", "comma
                  "humans", "human_len")
 
 
-def collate_states(states: Sequence[PolicyState]) -> StateBatch:
-    """Stack states into a :class:`StateBatch`, padding humans to the batch maximum."""
-    import torch
-
+def collate_arrays(states: Sequence[PolicyState]) -> dict[str, np.ndarray]:
+    """The padded batch of ``states`` as numpy arrays named by :class:`StateBatch`'s fields
+    (float32 and int64, humans padded to the batch maximum and to at least one row): what
+    :func:`collate_states` wraps in tensors and what an ONNX session is fed."""
     if len(states) == 0:
         raise ValueError("cannot collate an empty list of states")
     b = len(states)
@@ -357,12 +357,20 @@ def collate_states(states: Sequence[PolicyState]) -> StateBatch:
     for i, s in enumerate(states):
         humans[i, : s.num_humans] = s.humans
         human_len[i, : s.num_humans] = s.human_len
-    return StateBatch(
-        path=torch.from_numpy(np.stack([s.path for s in states]).astype(np.float32)),
-        robot_history=torch.from_numpy(np.stack([s.robot_history for s in states]).astype(np.float32)),
-        robot_len=torch.tensor([s.robot_len for s in states], dtype=torch.int64),
-        command_history=torch.from_numpy(np.stack([s.command_history for s in states]).astype(np.float32)),
-        command_len=torch.tensor([s.command_len for s in states], dtype=torch.int64),
-        humans=torch.from_numpy(humans),
-        human_len=torch.from_numpy(human_len),
-    )
+    return {
+        "path": np.stack([s.path for s in states]).astype(np.float32),
+        "robot_history": np.stack([s.robot_history for s in states]).astype(np.float32),
+        "robot_len": np.array([s.robot_len for s in states], dtype=np.int64),
+        "command_history": np.stack([s.command_history for s in states]).astype(np.float32),
+        "command_len": np.array([s.command_len for s in states], dtype=np.int64),
+        "humans": humans,
+        "human_len": human_len,
+    }
+
+
+def collate_states(states: Sequence[PolicyState]) -> StateBatch:
+    """Stack states into a :class:`StateBatch`, padding humans to the batch maximum."""
+    import torch
+
+    arrays = collate_arrays(states)
+    return StateBatch(*(torch.from_numpy(arrays[f]) for f in _BATCH_FIELDS))

@@ -1,8 +1,24 @@
-"""The person detector: Ouster frame -> boxes, scores and sensor-frame 3-D positions (ROS-free)."""
+"""The person detector: Ouster frame -> boxes, scores and sensor-frame 3-D positions (ROS-free).
+
+The network runs on one of two backends (:data:`BACKENDS`), built once per image size by
+:meth:`PersonDetector.prepare` (the node calls it at start-up for the configured sensor, so
+the first scan does not wait for it):
+
+``onnxruntime``
+    The network exported to ONNX for that size (0.7 s) and run by ONNX Runtime: about 2x the
+    speed of the frozen trace on one CPU thread, outputs within about 2e-4 pixel of torch
+    (bench/detector_latency.py measures both in one run).
+``torch``
+    A TorchScript trace of the network, frozen (constants folded, BatchNorm fused), or the
+    eager model with ``freeze=False``: the reference.
+"""
 
 from __future__ import annotations
 
+import io
 import time
+import warnings
+from typing import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -12,6 +28,29 @@ import torch
 from .ouster import OusterMetadata, PositionRule, Projection, box_position, range_image_to_metres
 from .preprocess import frame_to_tensor
 from .yolox import YOLOX, load_checkpoint, postprocess
+
+
+BACKENDS = ("onnxruntime", "torch")
+#: ONNX opset of the detector's exports.
+OPSET = 17
+
+
+def _onnx_runner(model: YOLOX, example: torch.Tensor, threads: int) -> Callable[[torch.Tensor], np.ndarray]:
+    """An ONNX Runtime session of ``model`` for images shaped like ``example``: x -> (N, 5 + C)."""
+    import onnxruntime as ort
+
+    buffer = io.BytesIO()
+    with warnings.catch_warnings(), torch.no_grad():
+        warnings.simplefilter("ignore")     # the tracer's notes on Python-int shapes: fixed here
+        torch.onnx.export(model, (example,), buffer, dynamo=False, opset_version=OPSET,
+                          input_names=["image"], output_names=["predictions"])
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    options.inter_op_num_threads = 1
+    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    options.log_severity_level = 3
+    session = ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
+    return lambda x: session.run(None, {"image": x.numpy()})[0][0]
 
 
 @dataclass
@@ -39,18 +78,27 @@ class PersonDetector:
         Class index of "person" (0 for COCO and for ours).
     score_threshold, nms_iou : float
     rule : PositionRule
+    backend : {"onnxruntime", "torch"}
+        See the module docstring.
     freeze : bool
-        Run a TorchScript trace of the network, frozen (constants folded, BatchNorm fused) for the
-        metadata's image size: about 1.5x faster on CPU than eager mode (bench/detector_latency.py);
-        outputs agree to about 1e-4 pixel.
+        torch backend: run a TorchScript trace of the network, frozen (constants folded,
+        BatchNorm fused) for the metadata's image size: about 1.5x faster on CPU than eager mode
+        (bench/detector_latency.py); outputs agree to about 1e-4 pixel.
+    threads : int
+        onnxruntime backend: the session's threads (torch's are set process-wide by the caller).
     """
 
     def __init__(self, model: YOLOX, channels: str = "reflec_range", person_class: int = 0,
                  score_threshold: float = 0.3, nms_iou: float = 0.45, rule: PositionRule = PositionRule(),
-                 freeze: bool = True):
+                 freeze: bool = True, backend: str = "onnxruntime", threads: int = 1):
+        if backend not in BACKENDS:
+            raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
         self.model = model.eval()
         self.freeze = freeze
-        self._net = None
+        self.backend = backend
+        self.threads = threads
+        self._net: Callable[[torch.Tensor], np.ndarray] | None = None
+        self._runners: dict[tuple[int, int], Callable[[torch.Tensor], np.ndarray]] = {}
         self.channels = channels
         self.person_class = person_class
         self.score_threshold = score_threshold
@@ -66,15 +114,31 @@ class PersonDetector:
         kwargs.setdefault("person_class", int(meta.get("person_class", 0)))
         return cls(model, **kwargs)
 
+    def prepare(self, height: int, width: int) -> None:
+        """Build the network runner for ``height`` x ``width`` images now (kept for later frames)."""
+        stride = max(self.model.config.strides)
+        if height % stride or width % stride:
+            raise ValueError(f"image {height} x {width} is not a multiple of the network stride {stride}")
+        if (height, width) in self._runners:
+            return
+        example = torch.zeros(1, 3, height, width)
+        if self.backend == "onnxruntime":
+            self._runners[height, width] = _onnx_runner(self.model, example, self.threads)
+        elif self.freeze:
+            with torch.inference_mode():
+                net = torch.jit.freeze(torch.jit.trace(self.model, example))
+            self._runners[height, width] = lambda x: net(x)[0].numpy()
+        else:
+            self._runners[height, width] = lambda x: self.model(x)[0].numpy()
+
     def set_metadata(self, meta: OusterMetadata) -> None:
         self._meta = meta
         self._proj = Projection(meta)
         self._net = None
         stride = max(self.model.config.strides)
-        if self.freeze and meta.height % stride == 0 and meta.width % stride == 0:
-            example = torch.zeros(1, 3, meta.height, meta.width)
-            with torch.inference_mode():
-                self._net = torch.jit.freeze(torch.jit.trace(self.model, example))
+        if meta.height % stride == 0 and meta.width % stride == 0:
+            self.prepare(meta.height, meta.width)
+            self._net = self._runners[meta.height, meta.width]
 
     def clear_metadata(self) -> None:
         """Forget the sensor metadata: frames are rejected until :meth:`set_metadata` again."""
@@ -103,7 +167,7 @@ class PersonDetector:
         t0 = time.perf_counter()
         x = frame_to_tensor(reflec, range_counts, self.channels)
         t1 = time.perf_counter()
-        pred = (self._net or self.model)(x)[0].numpy()
+        pred = self._net(x)
         t2 = time.perf_counter()
         det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,),
                           image_size=(reflec.shape[1], reflec.shape[0]))

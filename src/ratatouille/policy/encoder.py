@@ -65,17 +65,30 @@ class StateEncoder(nn.Module):
         self.fusion = mlp([config.human_embed_dim + config.path_embed_dim + 2 * t,
                            config.fusion_dim, config.fusion_dim])
 
-    def forward(self, s: StateBatch) -> torch.Tensor:
+    def forward(self, s: StateBatch, skip_padded: bool = True) -> torch.Tensor:
+        """The fused embedding (B, ``fusion_dim``).
+
+        ``skip_padded`` runs the human GRU on real humans only (batches are padded to their
+        largest crowd, so this saves most of the work in training). ``False`` runs it on every
+        row, padded ones included, and zeroes their embeddings: the same result, with shapes
+        that do not depend on the data, which is what a graph export (ONNX) needs -- a
+        data-dependent selection would hand the exported GRU an empty batch when no human
+        is present.
+        """
         b, n, t, _ = s.humans.shape
         robot_seq, _ = self.robot_gru(s.robot_history)
         robot = last_valid(robot_seq, s.robot_len)                       # (B, h)
 
-        # Only real humans go through the GRU: batches are padded to their largest crowd.
         valid = s.human_mask.reshape(-1)
-        human_seq, _ = self.human_gru(s.humans.reshape(b * n, t, 2)[valid])
-        embedded = self.human_mlp(last_valid(human_seq, s.human_len.reshape(-1)[valid]))
-        humans = embedded.new_zeros(b * n, embedded.shape[-1]).index_copy(
-            0, torch.nonzero(valid).flatten(), embedded).view(b, n, -1)
+        if skip_padded:
+            human_seq, _ = self.human_gru(s.humans.reshape(b * n, t, 2)[valid])
+            embedded = self.human_mlp(last_valid(human_seq, s.human_len.reshape(-1)[valid]))
+            humans = embedded.new_zeros(b * n, embedded.shape[-1]).index_copy(
+                0, torch.nonzero(valid).flatten(), embedded).view(b, n, -1)
+        else:
+            human_seq, _ = self.human_gru(s.humans.reshape(b * n, t, 2))
+            embedded = self.human_mlp(last_valid(human_seq, s.human_len.reshape(-1)))
+            humans = (embedded * valid[:, None].to(embedded.dtype)).view(b, n, -1)
         tokens = torch.cat([self.null_human.expand(b, 1, -1), humans], dim=1)
         pad = torch.cat([torch.zeros(b, 1, dtype=torch.bool, device=humans.device), ~s.human_mask], dim=1)
         attended, _ = self.self_attn(tokens, tokens, tokens, key_padding_mask=pad, need_weights=False)

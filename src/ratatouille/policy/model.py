@@ -33,8 +33,8 @@ class RatatouillePolicy(nn.Module):
         last = self.head.net[-1]
         nn.init.orthogonal_(last.weight, gain=0.01, generator=generator)
 
-    def forward(self, states: StateBatch) -> HeadOutput:
-        return self.head(self.encoder(states))
+    def forward(self, states: StateBatch, skip_padded: bool = True) -> HeadOutput:
+        return self.head(self.encoder(states, skip_padded))
 
     def loss(self, states: StateBatch, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """Training loss of the configured head; ``target`` (B, H, 2), ``mask`` (B, H)."""

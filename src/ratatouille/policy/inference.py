@@ -1,0 +1,223 @@
+"""Single-state inference for the policy node: ONNX Runtime onboard, torch as the reference.
+
+Both backends answer :meth:`PolicyInference.infer` with every candidate chunk the head
+predicts and its probability, as float64 numpy arrays, which is what the safety shield and the
+chunk executor take. They run the same network:
+
+``torch``
+    :class:`~ratatouille.policy.model.RatatouillePolicy` itself (the training code).
+``onnxruntime``
+    The same network exported to ONNX (:func:`export_onnx`) and run by ONNX Runtime on one
+    thread. A single state costs about 1,500 small torch operator calls, and their per-call
+    overhead, not the 9 MFLOP of arithmetic, sets the torch latency; ONNX Runtime runs the
+    fixed graph without it (bench/policy_latency.py measures both in one run).
+
+The export runs the human GRU on every padded row (``skip_padded=False``, see
+:class:`~ratatouille.policy.encoder.StateEncoder`) so that its shapes never depend on the data;
+a state with no humans is fed one padded row with length 0, masked out by the attention as in
+training, so the graph never sees an empty batch.
+
+An exported file sits beside its checkpoint (``models/x.pt`` -> ``models/x.onnx``,
+``ratatouille export-onnx``) and records the checkpoint's SHA-256 in its metadata. A file whose
+hash does not match (the checkpoint was retrained or replaced) is not used: the loader exports
+the checkpoint again in memory, which takes a second or two at start-up, and says so.
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import torch
+from torch import nn
+
+from ratatouille.core.contract import file_sha256
+from ratatouille.core.state import _BATCH_FIELDS, PolicyState, StateBatch, collate_arrays, collate_states
+from .checkpoint import CheckpointError, load_policy
+from .config import PolicyConfig
+from .model import RatatouillePolicy
+
+BACKENDS = ("onnxruntime", "torch")
+#: ONNX opset of the exports (ONNX Runtime 1.32 runs up to 23).
+OPSET = 17
+#: Metadata key of an exported file: the SHA-256 of the checkpoint it was exported from.
+SHA_KEY = "checkpoint_sha256"
+OUTPUTS = ("logits", "chunks")
+
+log = logging.getLogger(__name__)
+
+
+class PolicyInference(Protocol):
+    """What the policy node needs of a backend."""
+
+    name: str
+    config: PolicyConfig
+
+    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
+        """``probs`` (K,) and ``modes`` (K, H, 2), float64, of one validated state."""
+        ...
+
+
+def onnx_path_for(checkpoint: str | Path) -> Path:
+    """``models/x.pt`` -> ``models/x.onnx``."""
+    return Path(checkpoint).with_suffix(".onnx")
+
+
+def _softmax(logits: np.ndarray) -> np.ndarray:
+    z = np.exp(logits - logits.max(axis=-1, keepdims=True))
+    return z / z.sum(axis=-1, keepdims=True)
+
+
+class TorchInference:
+    """The reference backend: the torch network, as trained."""
+
+    name = "torch"
+
+    def __init__(self, policy: RatatouillePolicy):
+        self.policy = policy
+        self.config = policy.config
+
+    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
+        with torch.inference_mode():
+            out = self.policy(collate_states([state]))
+            return (out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64))
+
+
+class _GraphPolicy(nn.Module):
+    """The policy with plain tensor inputs and outputs, in the order of ``_BATCH_FIELDS``."""
+
+    def __init__(self, policy: RatatouillePolicy):
+        super().__init__()
+        self.policy = policy
+
+    def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        out = self.policy(StateBatch(*tensors), skip_padded=False)
+        return out.logits, out.chunks
+
+
+def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes:
+    """The policy as an ONNX model (batch and crowd size dynamic), with the checkpoint's hash."""
+    import onnx   # export-time only; ONNX Runtime alone runs the result
+
+    from ratatouille.core.state import empty_state
+
+    example = collate_arrays([empty_state(policy.config.state)] * 2)
+    example["humans"] = np.repeat(example["humans"], 3, axis=1)      # a crowd of 3, 2 states
+    example["human_len"] = np.repeat(example["human_len"], 3, axis=1)
+    args = tuple(torch.from_numpy(example[f]) for f in _BATCH_FIELDS)
+    dynamic = {f: {0: "batch"} for f in _BATCH_FIELDS}
+    dynamic["humans"] = {0: "batch", 1: "humans"}
+    dynamic["human_len"] = {0: "batch", 1: "humans"}
+    dynamic.update({o: {0: "batch"} for o in OUTPUTS})
+    buffer = io.BytesIO()
+    # Traced with gradients enabled: without them, eval-mode attention takes torch's fused
+    # fast path, an operator ONNX does not have (the two paths compute the same function).
+    with warnings.catch_warnings(), torch.enable_grad():
+        # The GRU warning is about an implicit initial state sized to the example's batch; the
+        # exporter emits a zero state sized from the input, which the tests check at several sizes.
+        warnings.simplefilter("ignore")
+        torch.onnx.export(_GraphPolicy(policy).eval(), args, buffer, dynamo=False, opset_version=OPSET,
+                          input_names=list(_BATCH_FIELDS), output_names=list(OUTPUTS),
+                          dynamic_axes=dynamic)
+    model = onnx.load_from_string(buffer.getvalue())
+    entry = model.metadata_props.add()
+    entry.key, entry.value = SHA_KEY, checkpoint_sha256
+    return model.SerializeToString()
+
+
+def write_onnx(checkpoint: str | Path, out: str | Path | None = None) -> Path:
+    """Export the policy file ``checkpoint`` to ``out`` (default: beside it, ``.onnx``), atomically."""
+    out = Path(out) if out else onnx_path_for(checkpoint)
+    data = export_onnx(load_policy(checkpoint), file_sha256(checkpoint))
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_bytes(data)
+    tmp.replace(out)
+    return out
+
+
+@dataclass
+class OnnxInference:
+    """The onboard backend: an ONNX Runtime session on ``threads`` threads.
+
+    Parameters
+    ----------
+    model : bytes
+        An ONNX model from :func:`export_onnx`.
+    config : PolicyConfig
+        The checkpoint's config (limits, period, state shape).
+    threads : int
+    """
+
+    model: bytes
+    config: PolicyConfig
+    threads: int = 1
+    name: str = "onnxruntime"
+
+    def __post_init__(self) -> None:
+        import onnxruntime as ort
+
+        options = ort.SessionOptions()
+        options.intra_op_num_threads = self.threads
+        options.inter_op_num_threads = 1
+        options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+        options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        options.log_severity_level = 3      # warnings about unused initialisers are noise here
+        try:
+            self.session = ort.InferenceSession(self.model, options, providers=["CPUExecutionProvider"])
+        except Exception as exc:  # noqa: BLE001 - ORT raises its own exception types
+            raise CheckpointError(f"ONNX Runtime cannot load the exported policy: {exc}") from None
+        self.checkpoint_sha256 = self.session.get_modelmeta().custom_metadata_map.get(SHA_KEY, "")
+
+    def run(self, arrays: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """``logits`` (B, K) and ``chunks`` (B, K, H, 2) of a batch from :func:`collate_arrays`."""
+        logits, chunks = self.session.run(list(OUTPUTS), {f: arrays[f] for f in _BATCH_FIELDS})
+        return logits, chunks
+
+    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
+        logits, chunks = self.run(collate_arrays([state]))
+        return _softmax(logits[0].astype(np.float64)), chunks[0].astype(np.float64)
+
+
+def load_inference(checkpoint: str | Path, backend: str = "onnxruntime", threads: int = 1,
+                   onnx_file: str | Path | None = None) -> PolicyInference:
+    """The backend ``backend`` for the policy file ``checkpoint``.
+
+    ``onnxruntime`` uses ``onnx_file`` (default: the ``.onnx`` beside the checkpoint) when it
+    was exported from this very checkpoint (its recorded SHA-256), and otherwise exports the
+    checkpoint in memory, logging why.
+
+    Raises
+    ------
+    CheckpointError
+        An unusable checkpoint (see :func:`~ratatouille.policy.load_policy`), or an ONNX file
+        given explicitly that ONNX Runtime cannot load or that belongs to another checkpoint.
+    ValueError
+        An unknown backend.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    policy = load_policy(checkpoint)
+    if backend == "torch":
+        torch.set_num_threads(threads)
+        return TorchInference(policy)
+    sha = file_sha256(checkpoint)
+    path = Path(onnx_file) if onnx_file else onnx_path_for(checkpoint)
+    if path.is_file():
+        session = OnnxInference(path.read_bytes(), policy.config, threads)
+        if session.checkpoint_sha256 == sha:
+            return session
+        why = (f"{path} was exported from another checkpoint (SHA-256 "
+               f"{session.checkpoint_sha256[:12] or 'not recorded'}, {checkpoint} is {sha[:12]})")
+        if onnx_file:
+            raise CheckpointError(why)
+    else:
+        why = f"{path} does not exist"
+        if onnx_file:
+            raise CheckpointError(why)
+    log.warning("%s: exporting %s to ONNX in memory (ratatouille export-onnx writes the file)", why, checkpoint)
+    return OnnxInference(export_onnx(policy, sha), policy.config, threads)
