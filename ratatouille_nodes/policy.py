@@ -17,9 +17,10 @@ mode, its probability rank, its predicted clearance, whether the shield interven
 of K x H row-major, the K probabilities, `selected` the executed mode or K when the shield stopped;
 what the markers node draws; `candidates_topic: ""` turns it off).
 
-Threads: inference and the watchdog sit in separate callback groups of a two-thread executor,
-so a state's inference never waits behind the watchdog's timer; one lock orders what they share
-(the plan, the last good stamp, the command publisher).
+Threads: inference and the watchdog sit in separate callback groups of a two-thread executor
+(`callback_threads: 2`), so a state's inference never waits behind the watchdog's timer; one lock
+orders what they share (the plan, the last good stamp, the command publisher).
+`callback_threads: 1` runs them in turn on one thread.
 
 Safety: a watchdog (`watchdog_rate_hz`) publishes a zero command whenever the latest good
 state is older than `state_timeout` (0.5 s, its header stamp against the node clock) or none
@@ -64,6 +65,7 @@ class PolicyNodeParams:
     watchdog_rate_hz: float = 20.0
     frame_id: str = "base_link"
     threads: int = 1                    # inference threads (the node shares two cores with the stack)
+    callback_threads: int = 2           # 2: inference and the watchdog never wait for each other; 1: in turn
     state_topic: str = topics.STATE
     cmd_topic: str = topics.POLICY_COMMAND
     chunk_topic: str = topics.POLICY_CHUNK
@@ -83,15 +85,17 @@ class PolicyNodeParams:
             raise ValueError(f"backend must be one of {BACKENDS}, got {self.backend!r}")
         if self.threads < 1:
             raise ValueError(f"threads must be >= 1, got {self.threads}")
+        if self.callback_threads not in (1, 2):
+            raise ValueError(f"callback_threads must be 1 or 2, got {self.callback_threads}")
 
 
 class PolicyNode(Node):
     NAME = "policy"
-    executor_threads = 2    # inference and the watchdog, each in its own callback group
 
     def __init__(self):
         super().__init__(self.NAME)
         p = self.p = declare_config(self, PolicyNodeParams)
+        self.executor_threads = p.callback_threads     # run_node's executor (inference, watchdog)
         shield_config = declare_config(self, ShieldConfig, prefix="shield.")
         self.policy = None
         self.load_error = ""
