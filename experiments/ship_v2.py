@@ -29,6 +29,7 @@ os.environ.setdefault("RATATOUILLE_CACHE", str(ROOT / "experiments" / "cache"))
 
 from ratatouille.policy import load_policy  # noqa: E402
 from ratatouille.policy.checkpoint import write_policy_contract  # noqa: E402
+from ratatouille.policy.inference import write_onnx  # noqa: E402
 from ratatouille.sim.metrics import fmt_interval  # noqa: E402
 
 MODEL = ROOT / "models" / "ratatouille_cpu.pt"
@@ -65,6 +66,7 @@ def main() -> int:
         write_policy_contract(V1, load_policy(V1).config)
     shutil.copyfile(ROOT / best["checkpoint"], MODEL)
     write_policy_contract(MODEL, load_policy(MODEL).config)
+    write_onnx(MODEL)          # the policy node's ONNX Runtime backend reads it (checked by hash)
     run, train = best["run"], best["train"]
     RECORD.write_text(json.dumps({"run": run["name"], "checkpoint": best["checkpoint"],
                                   "validation_score": train["best_score"], "best_step": train.get("best_step"),
