@@ -281,3 +281,107 @@ def test_stale_tracks_reason_gives_their_age():
     asm.update_tracks(1.0, {})
     asm.update_pose(1.75, [0.0, 0.0, 0.0])
     assert asm.assemble(1.75).reason == "tracks are stale (0.75 s old > 0.5 s)"
+
+
+# ---------------------------------------------------------------------------- prediction to the tick
+WALKER_V = np.array([0.8, -0.3])
+
+
+def _walker(t):
+    """A person walking a straight line at WALKER_V (world frame)."""
+    return np.array([3.0, 1.0]) + WALKER_V * t
+
+
+def _predicting(cfg=None):
+    asm = StateAssembler(cfg or AssemblerConfig())
+    asm.set_path(straight_path(20.0))
+    return asm
+
+
+def test_prediction_puts_every_history_sample_at_its_tick():
+    """Tracks estimated 0.03-0.24 s before each tick (a LiDAR period plus the pipeline) are
+    moved to the tick: each sample of the history is the person at that tick, 0.25 s apart."""
+    asm = _predicting()
+    ages = [0.03, 0.24, 0.11, 0.18, 0.07, 0.2, 0.15, 0.05, 0.22, 0.1, 0.13, 0.19]
+    for k, age in enumerate(ages):
+        tick, stamp = 10.0 + k * DT, 10.0 + k * DT - age
+        asm.update_pose(tick, [0.1 * k, 0.0, 0.0])
+        asm.update_tracks(stamp, {5: _walker(stamp)}, {5: WALKER_V})
+        got = asm.assemble(tick)
+        assert got.ok, got.reason
+        assert got.tracks_age == pytest.approx(age) and got.prediction_s == pytest.approx(age)
+        assert got.unpredicted == []
+        hist = got.inputs.human_tracks[5]
+        ticks = 10.0 + DT * np.arange(max(0, k - 9), k + 1)
+        np.testing.assert_allclose(hist, np.array([_walker(t) for t in ticks]), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(np.diff(hist, axis=0), np.tile(WALKER_V * DT, (len(hist) - 1, 1)), atol=1e-12)
+    # ... and the state is build_state on those tick positions (robot frame at the tick).
+    want, _ = build_state(got.inputs.robot_poses, [np.array([_walker(t) for t in ticks])], straight_path(20.0),
+                          got.inputs.commands, AssemblerConfig().state, s_hint=got.inputs.s_hint)
+    np.testing.assert_array_equal(got.state.humans, want.humans)
+
+
+def test_prediction_off_takes_the_positions_as_received():
+    asm = _predicting(AssemblerConfig(predict_tracks_to_tick=False))
+    for k in range(4):
+        tick, stamp = k * DT, k * DT - 0.2
+        asm.update_pose(tick, [0.0, 0.0, 0.0])
+        asm.update_tracks(stamp, {5: _walker(stamp)}, {5: WALKER_V})
+        got = asm.assemble(tick)
+        assert got.prediction_s == 0.0 and got.tracks_age == pytest.approx(0.2)
+    np.testing.assert_array_equal(got.inputs.human_tracks[5], [_walker(k * DT - 0.2) for k in range(4)])
+    # Positions only (no velocities: the call before prediction existed): taken as received too.
+    asm = _predicting()
+    asm.update_pose(1.0, [0.0, 0.0, 0.0])
+    asm.update_tracks(0.8, {5: _walker(0.8)})
+    got = asm.assemble(1.0)
+    assert got.ok and got.prediction_s == 0.0
+    np.testing.assert_array_equal(got.inputs.human_tracks[5], [_walker(0.8)])
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_a_non_finite_velocity_leaves_that_track_unpredicted_and_named(bad):
+    asm = _predicting()
+    for k in range(3):
+        tick, stamp = k * DT, k * DT - 0.1
+        asm.update_pose(tick, [0.0, 0.0, 0.0])
+        bad_ids = asm.update_tracks(stamp, {5: _walker(stamp), 6: (4.0, 2.0)}, {5: WALKER_V, 6: (0.5, bad)})
+        assert bad_ids == []                          # the position is fine: the track stays
+        got = asm.assemble(tick)
+        assert got.ok and got.unpredicted == [6]
+        assert np.all(np.isfinite(got.state.humans))
+    np.testing.assert_array_equal(got.inputs.human_tracks[6], [[4.0, 2.0]] * 3)
+    np.testing.assert_allclose(got.inputs.human_tracks[5][-1], _walker(2 * DT), atol=1e-12)
+
+
+def test_prediction_stops_at_max_prediction_s_either_way():
+    cfg = AssemblerConfig(tracks_timeout=2.0, max_prediction_s=0.5)
+    asm = _predicting(cfg)
+    asm.update_pose(10.0, [0.0, 0.0, 0.0])
+    asm.update_tracks(8.8, {5: _walker(8.8)}, {5: WALKER_V})     # 1.2 s old: moved 0.5 s only
+    got = asm.assemble(10.0)
+    assert got.ok and got.prediction_s == 0.5 and got.tracks_age == pytest.approx(1.2)
+    np.testing.assert_allclose(got.inputs.human_tracks[5][-1], _walker(9.3), atol=1e-12)
+    asm.update_pose(10.25, [0.0, 0.0, 0.0])
+    asm.update_tracks(11.05, {5: _walker(11.05)}, {5: WALKER_V})  # stamped 0.8 s after the tick
+    got = asm.assemble(10.25)
+    assert got.prediction_s == -0.5
+    np.testing.assert_allclose(got.inputs.human_tracks[5][-1], _walker(10.55), atol=1e-12)
+    # Within the cap the move is the whole age.
+    asm.update_pose(10.5, [0.0, 0.0, 0.0])
+    asm.update_tracks(10.05, {5: _walker(10.05)}, {5: WALKER_V})
+    np.testing.assert_allclose(asm.assemble(10.5).inputs.human_tracks[5][-1], _walker(10.5), atol=1e-12)
+
+
+@pytest.mark.parametrize("value", [0.0, -0.1, float("nan"), float("inf")])
+def test_max_prediction_s_must_be_a_positive_finite_time(value):
+    with pytest.raises(ValueError, match="max_prediction_s"):
+        AssemblerConfig(max_prediction_s=value)
+
+
+def test_a_huge_velocity_gives_a_refused_state_not_a_crash():
+    asm = _predicting()
+    asm.update_pose(1.0, [0.0, 0.0, 0.0])
+    asm.update_tracks(0.9, {5: (1.0, 1.0)}, {5: (1e300, 0.0)})
+    got = asm.assemble(1.0)
+    assert got.state is None and got.reason.startswith("state refused")

@@ -47,6 +47,18 @@ def polyline_of_path(msg) -> PathPolyline:
     return PathPolyline(pts.reshape(-1, 2))
 
 
+def tracks_of_msg(msg) -> tuple[dict, dict]:
+    """``({id: (x, y)}, {id: (vx, vy)})`` of a ratatouille_msgs/TrackedHumanArray.
+
+    What the state node and bag extraction both hand to
+    :meth:`ratatouille.core.state_assembly.StateAssembler.update_tracks`, with the array's header
+    stamp (the time the tracker's estimates are for).
+    """
+    positions = {int(h.id): (float(h.position.x), float(h.position.y)) for h in msg.humans}
+    velocities = {int(h.id): (float(h.velocity.x), float(h.velocity.y)) for h in msg.humans}
+    return positions, velocities
+
+
 def twist_values(msg) -> tuple[float, float]:
     """(v, omega) of a geometry_msgs/Twist or TwistStamped."""
     t = msg.twist if hasattr(msg, "twist") else msg

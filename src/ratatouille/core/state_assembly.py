@@ -16,7 +16,18 @@ Sampling rules (where the issue is silent):
   than ``command_timeout`` (0.5 s, the Jackal controller's own timeout, after which the platform
   stops), else (0, 0). No command is recorded before the first one ever arrives (as the
   simulator's empty history at the start of an episode).
-* Tracks: each live track id appends its current position. A track **missing** at a tick
+* Tracks: each live track id appends its position at the tick. The tracks message is an
+  estimate for its stamp (the detection frame the tracker last used), up to a LiDAR period
+  plus the pipeline's latency before the tick; with ``predict_tracks_to_tick`` (default) each
+  track is moved from that stamp to the tick with its own velocity, the tracker's
+  constant-velocity motion model (:func:`predict_tracks`), so a state at time t holds the humans
+  at t, as the simulator's states the policy was trained on do. Every sample of a history is so
+  taken at its tick: the spacing stays ``dt``. The extrapolation is at most
+  ``max_prediction_s`` (0.5 s, the default ``tracks_timeout``: any track fresh enough to be used
+  is moved all the way, and a longer ``tracks_timeout`` does not extrapolate further than that);
+  a track without a velocity, or with a non-finite one, keeps its estimated position (its id is
+  in :attr:`Assembly.unpredicted`, for the caller to log). Off, the positions are taken as
+  received (the behaviour before issue 16). A track **missing** at a tick
   **ends**: its history is dropped, and if the id comes back it starts a new history. The
   builder has no notion of gaps, so a gap would silently squeeze time; the tracker already
   bridges short misses by coasting its Kalman prediction. Tracks older than ``tracks_timeout``
@@ -36,8 +47,9 @@ Sampling rules (where the issue is silent):
 
 from __future__ import annotations
 
+import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -47,7 +59,11 @@ from .state import PolicyState, StateConfig, build_state
 
 @dataclass(frozen=True)
 class AssemblerConfig:
-    """Timeouts of :class:`StateAssembler` (seconds); ``state`` gives the period and lengths."""
+    """Timeouts of :class:`StateAssembler` (seconds); ``state`` gives the period and lengths.
+
+    ``predict_tracks_to_tick`` moves every track from its estimate's stamp to the tick with its
+    velocity, by at most ``max_prediction_s`` seconds (either way); see the module docstring.
+    """
 
     state: StateConfig = StateConfig()
     pose_timeout: float = 0.5
@@ -55,10 +71,54 @@ class AssemblerConfig:
     tracks_timeout: float = 0.5
     require_tracks: bool = True
     max_tick_gap_factor: float = 1.5
+    predict_tracks_to_tick: bool = True
+    max_prediction_s: float = 0.5
 
     def __post_init__(self) -> None:
         if min(self.pose_timeout, self.command_timeout, self.tracks_timeout) <= 0:
             raise ValueError("timeouts must be positive")
+        if not (math.isfinite(self.max_prediction_s) and self.max_prediction_s > 0):
+            raise ValueError(f"max_prediction_s must be a positive number of seconds, got {self.max_prediction_s}")
+
+
+def predict_tracks(positions: dict, velocities: dict | None, stamp: float, tick: float,
+                   max_prediction_s: float) -> tuple[dict, list[int], float]:
+    """Each track moved from its estimate's ``stamp`` to ``tick`` at constant velocity.
+
+    Parameters
+    ----------
+    positions : dict
+        ``{id: (2,) array}``, world frame (m), the estimates for ``stamp``.
+    velocities : dict or None
+        ``{id: (2,) array}`` (m/s, world frame); an id without one (or None for all) is not
+        moved; a non-finite velocity is not used.
+    stamp, tick : float
+        Seconds on the same clock.
+    max_prediction_s : float
+        The largest extrapolation: ``tick - stamp`` is clipped to ``[-max, max]``.
+
+    Returns
+    -------
+    predicted : dict
+        ``{id: (2,) array}`` at the tick (new arrays).
+    unpredicted : list of int
+        Ids whose velocity was not finite (kept at their estimated position).
+    horizon : float
+        The extrapolation applied (s), ``tick - stamp`` after clipping.
+    """
+    horizon = float(np.clip(tick - stamp, -max_prediction_s, max_prediction_s))
+    out, bad = {}, []
+    velocities = velocities or {}
+    for tid, xy in positions.items():
+        v = velocities.get(tid)
+        if v is None:
+            out[tid] = np.array(xy, dtype=np.float64)
+        elif not np.all(np.isfinite(v)):
+            out[tid] = np.array(xy, dtype=np.float64)
+            bad.append(tid)
+        else:
+            out[tid] = np.asarray(xy, dtype=np.float64) + horizon * np.asarray(v, dtype=np.float64)
+    return out, bad, horizon
 
 
 @dataclass
@@ -79,6 +139,12 @@ class Assembly:
     reason: str = ""
     inputs: SampledInputs | None = None
     s: float | None = None
+    #: tick minus the stamp of the tracks sampled (their age before prediction), None without tracks
+    tracks_age: float | None = None
+    #: how far the tracks were moved in time (s): 0 with prediction off or without velocities
+    prediction_s: float = 0.0
+    #: ids sampled at their estimated position because their velocity was not finite
+    unpredicted: list = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -101,7 +167,7 @@ class StateAssembler:
         self._tracks: dict[int, deque] = {}
         self._pose: tuple[float, np.ndarray] | None = None
         self._command: tuple[float, np.ndarray] | None = None
-        self._latest_tracks: tuple[float, dict] | None = None
+        self._latest_tracks: tuple[float, dict, dict | None] | None = None   # stamp, positions, velocities
         self._path: PathPolyline | None = None
         self._s: float | None = None
         self._last_tick: float | None = None
@@ -126,10 +192,13 @@ class StateAssembler:
             raise ValueError(f"executed command contains NaN or inf: {cmd.tolist()}")
         self._command = (float(stamp), cmd)
 
-    def update_tracks(self, stamp: float, tracks: dict) -> list[int]:
-        """Record the live tracks ``{id: (x, y)}`` (world frame) at ``stamp``.
+    def update_tracks(self, stamp: float, tracks: dict, velocities: dict | None = None) -> list[int]:
+        """Record the live tracks ``{id: (x, y)}`` (world frame), estimates for ``stamp``.
 
-        Tracks with non-finite positions are dropped; their ids are returned.
+        ``velocities`` ``{id: (vx, vy)}`` (m/s, world frame) lets the tick predict them (with
+        ``predict_tracks_to_tick``); a track without one is taken as it is. Tracks with
+        non-finite positions are dropped; their ids are returned. A non-finite velocity is kept
+        and reported at the tick (:attr:`Assembly.unpredicted`), its track not predicted.
         """
         clean, bad = {}, []
         for tid, xy in tracks.items():
@@ -138,7 +207,11 @@ class StateAssembler:
                 clean[int(tid)] = xy
             else:
                 bad.append(int(tid))
-        self._latest_tracks = (float(stamp), clean)
+        vel = None
+        if velocities is not None:
+            vel = {int(tid): np.asarray(v, dtype=np.float64).reshape(2) for tid, v in velocities.items()
+                   if int(tid) in clean}
+        self._latest_tracks = (float(stamp), clean, vel)
         return bad
 
     def clear_history(self, progress: bool = False) -> None:
@@ -188,17 +261,26 @@ class StateAssembler:
         elif now - self._latest_tracks[0] > c.tracks_timeout:
             tracks_reason = (f"tracks are stale ({now - self._latest_tracks[0]:.2f} s old > "
                              f"{c.tracks_timeout} s)")
-        current = {} if tracks_reason else self._latest_tracks[1]
+        current, unpredicted, horizon, tracks_age = {}, [], 0.0, None
+        if not tracks_reason:
+            stamp, current, velocities = self._latest_tracks
+            tracks_age = now - stamp
+            if c.predict_tracks_to_tick:
+                current, unpredicted, horizon = predict_tracks(current, velocities, stamp, now,
+                                                               c.max_prediction_s)
+                if velocities is None or not current:
+                    horizon = 0.0
+        extra = dict(tracks_age=tracks_age, prediction_s=horizon, unpredicted=unpredicted)
         for tid in list(self._tracks):
             if tid not in current:
                 del self._tracks[tid]          # a track missing at a tick ends
         for tid, xy in current.items():
             self._tracks.setdefault(tid, deque(maxlen=c.state.history_steps)).append(xy.copy())
         if tracks_reason and c.require_tracks:
-            return Assembly(None, tracks_reason)
+            return Assembly(None, tracks_reason, **extra)
 
         if self._path is None:
-            return Assembly(None, "no taught path received yet")
+            return Assembly(None, "no taught path received yet", **extra)
 
         inputs = SampledInputs(
             robot_poses=np.array(self._poses),
@@ -211,6 +293,6 @@ class StateAssembler:
                                    inputs.commands, c.state, s_hint=inputs.s_hint)
         except ValueError as exc:         # inputs beyond the documented range: no state, say why
             self.clear_history(progress=True)     # and none of them lingers in later states
-            return Assembly(None, f"state refused: {exc}", inputs)
+            return Assembly(None, f"state refused: {exc}", inputs, **extra)
         self._s = s
-        return Assembly(state, "", inputs, s)
+        return Assembly(state, "", inputs, s, **extra)
