@@ -11,6 +11,11 @@ included, so downstream can tell "nobody there" from "tracker down".
 
 Each frame is placed in the world with the robot pose nearest its stamp (odometry kept for
 1 s); a frame with no pose within `pose_timeout` of its stamp is dropped with a logged reason.
+
+The tracks are stamped with the time their estimates are for (`TrackerStep.stamp`): the stamp of
+the detection frame the step used, or, when coasting without frames, the previous estimate's
+time plus the Kalman steps taken. Not the time of publication: the state node predicts each
+track from this stamp to its tick with the track's velocity.
 """
 
 from __future__ import annotations
@@ -24,7 +29,7 @@ from rclpy.node import Node
 from ratatouille_msgs.msg import PersonDetectionArray, TrackedHuman, TrackedHumanArray
 
 from ratatouille.core import topics
-from ratatouille.core.messages import pose_of_odometry, stamp_seconds
+from ratatouille.core.messages import pose_of_odometry, split_seconds, stamp_seconds
 from ratatouille.runtime.tracking import HumanTracker, TrackerConfig
 
 from .common import RELIABLE_QOS, SENSOR_QOS, declare_config, node_now, run_node
@@ -55,7 +60,7 @@ class TrackerNode(Node):
         self.config = declare_config(self, TrackerConfig)
         self.tracker = HumanTracker(self.config)
         self.poses: deque = deque()           # (stamp s, pose)
-        self.pending: tuple[float, np.ndarray] | None = None
+        self.pending: tuple | None = None     # (stamp s, detections, header stamp) of the newest frame
         self.last_frame_step: float | None = None  # node-clock time of the last frame-driven step
         self.pub = self.create_publisher(TrackedHumanArray, p.tracks_topic, RELIABLE_QOS)
         self.create_subscription(PersonDetectionArray, p.detections_topic, self._on_detections, SENSOR_QOS)
@@ -82,7 +87,7 @@ class TrackerNode(Node):
     def _on_detections(self, msg: PersonDetectionArray) -> None:
         pts = np.array([[d.position.x, d.position.y, d.position.z] for d in msg.detections],
                        dtype=np.float64).reshape(-1, 3)
-        self.pending = (self._stamp_or_now(msg.header.stamp), pts)
+        self.pending = (self._stamp_or_now(msg.header.stamp), pts, msg.header.stamp)
         if self.p.update_on_detections:
             # Step at once instead of at the next tick: the LiDAR already runs at a fixed rate
             # (set rate_hz to it), so frame-driven steps keep the Kalman filter's fixed dt and
@@ -105,22 +110,25 @@ class TrackerNode(Node):
 
     def _step(self) -> None:
         now = node_now(self)
-        detections, pose = None, None
+        detections, pose, stamp, frame_stamp = None, None, None, None
         if self.pending is not None:
-            stamp, detections = self.pending
+            stamp, detections, frame_stamp = self.pending
             self.pending = None
             pose = self._pose_at(stamp)
             if pose is None and len(detections):
                 self.get_logger().warn(f"no localised pose within {self.p.pose_timeout} s of the detections: "
                                        f"dropping {len(detections)}", throttle_duration_sec=2.0)
-        out = self.tracker.step(now, detections, pose)
+        out = self.tracker.step(now, detections, pose, stamp=stamp)
         if out.dropped and pose is not None:
             self.get_logger().warn(f"dropped {len(out.dropped)} detection(s): {out.dropped[0]}",
                                    throttle_duration_sec=2.0)
         if out.event.startswith("reset"):
             self.get_logger().warn(f"tracker {out.event}", throttle_duration_sec=2.0)
         msg = TrackedHumanArray()
-        msg.header.stamp = self.get_clock().now().to_msg()
+        if out.stamp is not None and out.stamp == stamp and frame_stamp is not None and stamp_seconds(frame_stamp) > 0:
+            msg.header.stamp = frame_stamp       # the frame's own stamp, to the nanosecond
+        else:
+            msg.header.stamp.sec, msg.header.stamp.nanosec = split_seconds(now if out.stamp is None else out.stamp)
         msg.header.frame_id = self.p.frame_id
         for tr in out.tracks:
             h = TrackedHuman()

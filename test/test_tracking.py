@@ -138,3 +138,54 @@ def test_time_jumps_coast_short_gaps_and_reset_on_long_or_backward_ones():
     assert [t.id for t in out.tracks] == [tr.id + 1]
     # Far forward: reset as well.
     assert tracker.step(100.0, None, None).event.startswith("reset")
+
+
+def test_each_step_says_when_its_estimates_are_for():
+    """The frame's stamp when it is placed in the world; coasting adds the Kalman steps; stamps
+    never go back; a reset restarts from the step's time."""
+    cfg = TrackerConfig()
+    tracker = HumanTracker(cfg)
+    # Frames stamped 40 ms before the step that uses them (the detector's latency).
+    for k in range(5):
+        out = tracker.step(k * 0.1 + 0.04, np.array([[2.0 + 0.1 * k, 0.0]]), np.zeros(3), stamp=k * 0.1)
+        assert out.stamp == pytest.approx(k * 0.1)
+    # Frames stop: the timer's steps coast, one period each (two at once over a 0.2 s gap).
+    assert tracker.step(0.54, None, None).stamp == pytest.approx(0.5)
+    assert tracker.step(0.74, None, None).stamp == pytest.approx(0.7)
+    # A frame without a valid pose cannot time the estimates either: coasted.
+    out = tracker.step(0.84, np.array([[2.8, 0.0]]), None, stamp=0.3)
+    assert out.stamp == pytest.approx(0.8)
+    # A late frame stamped before the coasted estimates: their time stays (stamps only grow).
+    assert tracker.step(0.94, np.array([[2.9, 0.0]]), np.zeros(3), stamp=0.75).stamp == pytest.approx(0.8)
+    assert tracker.step(1.04, np.array([[3.0, 0.0]]), np.zeros(3), stamp=1.0).stamp == pytest.approx(1.0)
+    # Too early: skipped, the previous time; backwards: reset, the new step's own time.
+    assert tracker.step(1.05, None, None).stamp == pytest.approx(1.0)
+    assert tracker.step(0.2, None, None).stamp == pytest.approx(0.2)
+    # Without stamps (the old calls) the first step's time is its own.
+    assert HumanTracker(cfg).step(3.0, np.array([[1.0, 0.0]]), np.zeros(3)).stamp == 3.0
+
+
+def test_the_estimates_are_the_people_at_the_stamp():
+    """Frames arriving 60 ms after they were taken: the tracks match the walkers at the step's
+    stamp, not at the step's time, and moving them on with their velocity finds the walkers later."""
+    cfg = TrackerConfig()
+    tracker = HumanTracker(cfg)
+    rng = np.random.default_rng(1)
+    err_stamp, err_step, err_pred = [], [], []
+    for k in range(60):
+        taken = k / cfg.rate_hz
+        gt, _ = _walkers(taken)
+        pose = _robot(taken)
+        det = _to_sensor(gt, pose)
+        det[:, :2] += rng.normal(0.0, 0.01, (len(det), 2))
+        out = tracker.step(taken + 0.06, det, pose, stamp=taken)
+        if k < 20:
+            continue
+        ids = _match(out.tracks, gt)
+        later, _ = _walkers(out.stamp + 0.2)
+        for tr in out.tracks:
+            err_stamp.append(np.linalg.norm(tr.position - gt[ids[tr.id]]))
+            err_step.append(np.linalg.norm(tr.position - _walkers(taken + 0.06)[0][ids[tr.id]]))
+            err_pred.append(np.linalg.norm(tr.position + 0.2 * tr.velocity - later[ids[tr.id]]))
+    assert np.median(err_stamp) < 0.02 < np.median(err_step)
+    assert np.median(err_pred) < 0.03

@@ -15,6 +15,13 @@ with empty updates, and scales the velocity by the rate to report m/s. The filte
 metres and m/s^2, instead of norfair's pixel-sized defaults (its filterpy factory adds a 1 m^2
 position random walk per step).
 
+Each step's estimates are for one time, :attr:`TrackerStep.stamp`: the stamp of the frame it
+used (the filter's update puts the position at the measurement), or, for a step without a frame
+or whose frame has no valid robot pose (coasting), the previous estimate's time plus the Kalman
+steps taken (``now`` after a reset). Stamps never decrease between resets (a frame stamped
+before the previous estimate gives that estimate's time). The tracker node stamps its tracks
+with it, so the state node can predict each track from there to its tick.
+
 Robustness: empty frames coast the tracks; detections with NaN/inf are dropped with a reason; a
 step that comes too early is skipped, a short gap is coasted step by step, and a long gap or a
 backwards time jump resets the tracker (ids keep increasing, never reused).
@@ -132,6 +139,7 @@ class TrackerStep:
     tracks: list[Track]
     dropped: list[str] = field(default_factory=list)   # one reason per dropped detection
     event: str = ""        # "", "skipped (too early)", "coasted N", "reset (...)"
+    stamp: float | None = None   # the time the estimates are for (s); see the module docstring
 
 
 def rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
@@ -187,6 +195,7 @@ class HumanTracker:
         self._id_offset = 0
         self._max_id = 0
         self._last_time: float | None = None
+        self._estimate_time: float | None = None
         self._confirmed_at: dict[int, float] = {}
         self._new_tracker()
 
@@ -207,8 +216,10 @@ class HumanTracker:
         """Forget every track (new ids continue after the last one handed out)."""
         self._new_tracker()
         self._last_time = None
+        self._estimate_time = None
 
-    def step(self, now: float, detections: np.ndarray | None, robot_pose: np.ndarray | None) -> TrackerStep:
+    def step(self, now: float, detections: np.ndarray | None, robot_pose: np.ndarray | None,
+             stamp: float | None = None) -> TrackerStep:
         """Advance the tracker to time ``now`` with one frame of detections.
 
         Parameters
@@ -220,6 +231,10 @@ class HumanTracker:
         robot_pose : array_like, shape (3,), or None
             World pose of ``base_link`` when the frame was taken; None (or non-finite) means
             the frame cannot be placed in the world: its detections are dropped.
+        stamp : float, optional
+            When the frame was taken (its header stamp): the time this step's estimates are
+            for when the frame has a valid ``robot_pose``; otherwise (None, or no pose) the
+            previous estimates' time plus the Kalman steps taken, or ``now`` after a reset.
 
         Returns
         -------
@@ -236,8 +251,18 @@ class HumanTracker:
             else:
                 steps = int(round(gap * c.rate_hz))
                 if steps == 0:
-                    return TrackerStep(self.tracks(now), [], "skipped (too early)")
+                    return TrackerStep(self.tracks(now), [], "skipped (too early)", self._estimate_time)
                 coast = steps - 1
+        placed = robot_pose is not None and bool(np.all(np.isfinite(robot_pose)))
+        if stamp is not None and placed:
+            # A frame placed in the world (its stamp on the pose's clock) times the estimates;
+            # never before the previous ones (a late frame after coasting), so stamps only grow.
+            self._estimate_time = float(stamp) if self._estimate_time is None else max(float(stamp),
+                                                                                       self._estimate_time)
+        elif self._estimate_time is None:
+            self._estimate_time = float(now)
+        else:
+            self._estimate_time += (coast + 1) * c.period
         for _ in range(coast):
             self._tracker.update(None)
         if coast:
@@ -247,7 +272,7 @@ class HumanTracker:
         points, dropped = self._world_points(detections, robot_pose)
         dets = [Detection(points=p[None, :]) for p in points]
         self._tracker.update(dets)
-        return TrackerStep(self.tracks(now), dropped, event)
+        return TrackerStep(self.tracks(now), dropped, event, self._estimate_time)
 
     def _world_points(self, detections, robot_pose) -> tuple[np.ndarray, list[str]]:
         c = self.config
