@@ -16,7 +16,12 @@ makes the node refuse to start, naming each field. Without `checkpoint` (MPC dat
 the `state.*` parameters are used as given.
 
 Poses and tracks are timed by their header stamps (receipt time when unstamped), commands by
-their receipt time, all on the node clock (sim time with `use_sim_time`).
+their receipt time, all on the node clock (sim time with `use_sim_time`). A tracks message is the
+tracker's estimate for its stamp (the detection frame it used); with `predict_tracks_to_tick`
+(default true) each track is moved from that stamp to the tick with its velocity, by at most
+`max_prediction_s`, so the state at t holds the humans at t (bag extraction applies the same rule,
+:mod:`ratatouille.core.state_assembly`). A track with a non-finite velocity is used unpredicted and
+logged.
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ from ratatouille_msgs.msg import PolicyState as PolicyStateMsg, TrackedHumanArra
 from ratatouille.core import topics
 from ratatouille.core.contract import ContractError, read_contract, state_mismatches
 from ratatouille.core.messages import (policy_state_to_msg, polyline_of_path, pose_of_odometry, stamp_seconds,
-                                       twist_values)
+                                       tracks_of_msg, twist_values)
 from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 
 from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, ParameterError, declare_config, node_now, run_node
@@ -127,8 +132,7 @@ class StateNode(Node):
     def _on_tracks(self, msg: TrackedHumanArray) -> None:
         if not self._check_frame("tracks", msg.header.frame_id):
             return
-        bad = self.assembler.update_tracks(self._stamp_or_now(msg.header.stamp),
-                                           {h.id: (h.position.x, h.position.y) for h in msg.humans})
+        bad = self.assembler.update_tracks(self._stamp_or_now(msg.header.stamp), *tracks_of_msg(msg))
         if bad:
             self.get_logger().error(f"tracks {bad} with non-finite positions dropped", throttle_duration_sec=2.0)
 
@@ -141,6 +145,9 @@ class StateNode(Node):
             reason = f"state builder failed: {exc}"
         else:
             reason = result.reason
+            if result.unpredicted:
+                self.get_logger().warn(f"tracks {result.unpredicted} have a non-finite velocity: not predicted "
+                                       "to the tick", throttle_duration_sec=2.0)
         if result is None or result.state is None:
             self.get_logger().warn(f"no state published: {reason}", throttle_duration_sec=2.0)
             self._last_reason = reason

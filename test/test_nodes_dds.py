@@ -34,7 +34,7 @@ from ratatouille.core.shield import SafetyShield, ShieldConfig  # noqa: E402
 from ratatouille.core.state import StateConfig, build_state, collate_states  # noqa: E402
 from ratatouille.core.geometry import set_yaw  # noqa: E402
 from ratatouille.core.messages import (policy_state_from_msg, policy_state_to_msg, polyline_of_path,  # noqa: E402
-                                       pose_of_odometry)
+                                       pose_of_odometry, split_seconds, stamp_seconds)
 from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS  # noqa: E402
 
 START_TIMEOUT = 40.0   # three processes start together on a busy 2-core machine
@@ -243,6 +243,76 @@ def test_state_node_never_publishes_a_non_finite_state(setups):
                                                for a in (m.path, m.robot_history, m.command_history, m.humans))]
     assert non_finite == []
     assert len(states) > bad, "no state after the inputs became sane again"
+
+
+def test_state_node_predicts_each_track_to_its_tick(setups):
+    """Tracks estimated 0.15 s before they are sent, with their velocities: every state holds the
+    walker where it is at the state's stamp (the robot stands at the origin, so the robot frame is
+    the world frame), each history sample at its own tick; a track with a NaN velocity is used as
+    estimated and logged, and the node lives."""
+    proc, probe = setups["procs"]["state"], setups["probes"]["state"]
+    n = probe.node
+    path_pub = n.create_publisher(PathMsg, "/vtr/loc_path", LATCHED_QOS)
+    odom_pub = n.create_publisher(Odometry, "/vtr/odometry", SENSOR_QOS)
+    tracks_pub = n.create_publisher(TrackedHumanArray, "/ratatouille/tracks", RELIABLE_QOS)
+    states = probe.listen(PolicyStateMsg, "/ratatouille/state", RELIABLE_QOS)
+    _wait_matched(probe, [path_pub, odom_pub, tracks_pub], proc)
+    path_msg = PathMsg()
+    path_msg.header.frame_id = "world"
+    for x, y in straight_path(12.0).points:
+        ps = PoseStamped()
+        ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+        path_msg.poses.append(ps)
+    path_pub.publish(path_msg)
+    t0 = n.get_clock().now().nanoseconds * 1e-9
+    v = np.array([0.9, -0.4])
+
+    def walker(t):
+        return np.array([3.0, 1.5]) + v * (t - t0)
+
+    def send():
+        now = n.get_clock().now().nanoseconds * 1e-9
+        arr = TrackedHumanArray()
+        arr.header.frame_id = "world"
+        arr.header.stamp.sec, arr.header.stamp.nanosec = split_seconds(now - 0.15)
+        stamp = stamp_seconds(arr.header.stamp)
+        for tid, xy, vel in ((21, walker(stamp), v), (22, np.array([5.0, -2.0]), (float("nan"), 0.0))):
+            h = TrackedHuman()
+            h.id, (h.position.x, h.position.y) = tid, (float(xy[0]), float(xy[1]))
+            h.velocity.x, h.velocity.y = float(vel[0]), float(vel[1])
+            arr.humans.append(h)
+        tracks_pub.publish(arr)
+        odom = Odometry()
+        odom.header.stamp, odom.header.frame_id = n.get_clock().now().to_msg(), "world"
+        set_yaw(odom.pose.pose.orientation, 0.0)
+        odom_pub.publish(odom)
+
+    first = len(states)
+    end = time.monotonic() + 30.0
+    while len({m.header.stamp.nanosec for m in states[first:]}) < 14 and time.monotonic() < end and proc.alive():
+        send()
+        probe.spin_for(0.05)
+    assert proc.alive(), proc.log()[-3000:]
+    # One entry per state (the probe's earlier subscriptions to the topic append to the same list).
+    unique = {(m.header.stamp.sec, m.header.stamp.nanosec): m for m in states[first:]}
+    got = [(stamp_seconds(m.header.stamp), policy_state_from_msg(m)) for _, m in sorted(unique.items())]
+    full = 0
+    for k, (s, st) in enumerate(got):
+        if k < 2 or st.num_humans != 2:      # the first ticks may precede this test's first pose
+            continue
+        walk = int(np.argmax([np.linalg.norm(st.humans[i, st.human_len[i] - 1] - [5.0, -2.0]) for i in range(2)]))
+        other = 1 - walk
+        n_w = int(st.human_len[walk])
+        np.testing.assert_allclose(st.humans[walk, n_w - 1], walker(s), atol=1e-4)
+        np.testing.assert_allclose(st.humans[other, : st.human_len[other]], [[5.0, -2.0]] * int(st.human_len[other]),
+                                   atol=1e-5)
+        # The earlier samples: the walker at the earlier states' stamps (consecutive ticks).
+        stamps = [g[0] for g in got[max(0, k - n_w + 1): k + 1]]
+        if len(stamps) == n_w and np.all(np.diff(stamps) < 0.3):
+            np.testing.assert_allclose(st.humans[walk, :n_w], [walker(t) for t in stamps], atol=1e-4)
+            full += 1
+    assert full >= 5
+    assert "have a non-finite velocity: not predicted" in proc.log()
 
 
 # ---------------------------------------------------------------------------- policy node
