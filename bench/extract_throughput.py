@@ -25,8 +25,13 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from ratatouille.bags.cli import extract_many  # noqa: E402
+from ratatouille.bags.extract import ExtractConfig  # noqa: E402
+from ratatouille.core.state_assembly import AssemblerConfig  # noqa: E402
 
 BAG = ROOT / "test" / "data" / "collect_session"
+# The bag's own state node took tracks as received: extracted by its rule, every published state
+# is rebuilt at the first try, as a bag of today's node is with the default (prediction on).
+CFG = ExtractConfig(assembler=AssemblerConfig(predict_tracks_to_tick=False))
 
 
 def main() -> int:
@@ -41,11 +46,11 @@ def main() -> int:
             dst = Path(tmp) / f"copy{i}"
             shutil.copytree(BAG, dst)
             bags.append(dst)
-        extract_many(bags[:1])                  # warm: imports, typestore, page cache
+        extract_many(bags[:1], cfg=CFG)         # warm: imports, typestore, page cache
         out = {}
         for workers in (1, 2):
             t0 = time.perf_counter()
-            res = extract_many(bags, workers=workers)
+            res = extract_many(bags, workers=workers, cfg=CFG)
             wall = time.perf_counter() - t0
             bad = [r.error for r in res if r.error]
             if bad:

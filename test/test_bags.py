@@ -24,7 +24,7 @@ from ratatouille.core.topics import TOPICS
 from ratatouille.bags.types import MSG_DIR, typestore
 from ratatouille.bags.writer import BagWriteError, BagWriter
 from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
-from ratatouille.core.state_assembly import StateAssembler
+from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA_BAG = ROOT / "test" / "data" / "collect_session"
@@ -264,7 +264,10 @@ def test_record_extract_round_trip(tmp_path):
 
 @pytest.mark.skipif(not DATA_BAG.exists(), reason="test/data bag missing")
 def test_state_node_bag_extracts_to_its_published_states():
-    res = extract_bag(DATA_BAG)
+    # The CI bag's state node took tracks as received (it predates predict_tracks_to_tick), so
+    # its states are rebuilt with prediction off, as `ratatouille extract --no-predict-tracks`.
+    unpredicted = ExtractConfig(assembler=AssemblerConfig(predict_tracks_to_tick=False))
+    res = extract_bag(DATA_BAG, unpredicted)
     # The recorder joined the DDS graph a little after the state node: the first states' histories
     # reach before the bag's first messages, so they are not compared (at most the 10-step history
     # plus a timeout: 2.75 s of states). Every later published state is rebuilt exactly.
@@ -272,6 +275,21 @@ def test_state_node_bag_extracts_to_its_published_states():
     assert res.recorded_states >= 90
     assert res.matched_states == res.recorded_states
     assert res.samples >= 30 and 0 < res.expert_samples < res.samples
+    # The default (today's state node) moves the humans to each tick and nothing else: the same
+    # samples, actions and robot, path and command histories; humans moved by at most their
+    # speed times their age (the simulator's people walk under 1.5 m/s, tracks under 0.15 s old).
+    now = extract_bag(DATA_BAG)
+    assert now.samples == res.samples and now.recorded_states == res.recorded_states
+    moved = []
+    for a, b in zip(res.episodes, now.episodes):
+        np.testing.assert_array_equal(a.times, b.times)
+        np.testing.assert_array_equal(a.actions, b.actions)
+        for x, y in zip(a.states, b.states):
+            for f in ("path", "robot_history", "command_history", "human_len"):
+                np.testing.assert_array_equal(getattr(x, f), getattr(y, f))
+            if x.num_humans:
+                moved.append(float(np.abs(x.humans - y.humans).max()))
+    assert moved and 0.0 < max(moved) < 1.5 * 0.15
 
 
 def test_broken_bags_error_naming_the_file_and_the_rest_goes_on(tmp_path):

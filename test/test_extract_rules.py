@@ -11,8 +11,10 @@ import numpy as np
 import pytest
 
 from ratatouille.bags.extract import BagExtraction, ExtractConfig, _episodes, _events, _Replay
+from ratatouille.core.messages import tracks_of_msg
+from ratatouille.core.paths import PathPolyline
 from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
-from ratatouille.core.state_assembly import AssemblerConfig
+from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 from synthetic import random_state
 
 DT = 0.25
@@ -105,8 +107,9 @@ def _odom(t, x, frame="world"):
               pose=NS(pose=NS(position=NS(x=x, y=0.0, z=0.0), orientation=NS(x=0.0, y=0.0, z=0.0, w=1.0))))
 
 
-def _tracks(t, frame="world"):
-    return NS(header=NS(stamp=_stamp(t), frame_id=frame), humans=[NS(id=3, position=NS(x=1.0, y=2.0))])
+def _tracks(t, frame="world", velocity=(0.0, 0.0)):
+    return NS(header=NS(stamp=_stamp(t), frame_id=frame),
+              humans=[NS(id=3, position=NS(x=1.0, y=2.0), velocity=NS(x=velocity[0], y=velocity[1], z=0.0))])
 
 
 def _path(frame="world"):
@@ -151,3 +154,35 @@ def test_non_finite_inputs_are_ignored_like_the_node_does():
     # A path that is not a polyline clears it: no state, with a reason.
     node.apply("path", np.array([[0.0, 0.0]]))
     assert not node.asm.assemble(1.45).ok
+
+
+@pytest.mark.parametrize("predict", [True, False])
+def test_tracks_are_predicted_to_the_tick_as_the_state_node_does(predict):
+    """Extraction hands a tracks message to the assembler as the state node does (header stamp,
+    ``tracks_of_msg``), so with the same setting both predict it to the tick alike."""
+    cfg = ExtractConfig(assembler=AssemblerConfig(predict_tracks_to_tick=predict))
+    msg = _tracks(1.0, velocity=(0.5, -0.2))
+    data = _data(pose=[(1.19, _odom(1.19, 0.0))], tracks=[(1.05, msg)], path=[(0.5, _path())])
+    replay = _Replay(cfg.assembler)
+    for _, _, kind, payload in _events(data, cfg, BagExtraction("x")):
+        replay.apply(kind, payload)
+    node = StateAssembler(cfg.assembler)          # the state node's calls, in its order
+    node.set_path(PathPolyline(np.array([[float(x), 0.0] for x in range(5)])))
+    node.update_tracks(1.0, *tracks_of_msg(msg))
+    node.update_pose(1.19, (0.0, 0.0, 0.0))
+    got, want = replay.asm.assemble(1.25), node.assemble(1.25)
+    assert got.ok and want.ok
+    assert got.state.equals(want.state, atol=0.0)
+    moved = (0.5 * 0.25, -0.2 * 0.25) if predict else (0.0, 0.0)
+    np.testing.assert_allclose(got.inputs.human_tracks[3][-1], [1.0 + moved[0], 2.0 + moved[1]], atol=1e-12)
+
+
+def test_extraction_predicts_tracks_by_default_like_the_state_node():
+    from ratatouille.bags.cli import add_subcommand
+    import argparse
+
+    assert CFG.assembler.predict_tracks_to_tick and AssemblerConfig().predict_tracks_to_tick
+    parser = argparse.ArgumentParser()
+    add_subcommand(parser.add_subparsers())
+    assert not parser.parse_args(["extract", "b", "--out", "o.npz"]).no_predict_tracks
+    assert parser.parse_args(["extract", "b", "--out", "o.npz", "--no-predict-tracks"]).no_predict_tracks

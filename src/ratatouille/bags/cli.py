@@ -5,28 +5,31 @@ from __future__ import annotations
 import json
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from functools import partial
 
 from . import names as bag_names
 from .extract import BagError, BagExtraction, ExtractConfig, extract_bag
 
 
-def _extract_one(path: str, names: bag_names.TopicNames = bag_names.TopicNames()) -> BagExtraction:
+def _extract_one(path: str, names: bag_names.TopicNames = bag_names.TopicNames(),
+                 cfg: ExtractConfig = ExtractConfig()) -> BagExtraction:
     try:
-        return extract_bag(path, ExtractConfig(), names)
+        return extract_bag(path, cfg, names)
     except BagError as exc:
         return BagExtraction(path, error=str(exc))
     except Exception as exc:  # noqa: BLE001 - one broken bag must not stop the others
         return BagExtraction(path, error=f"{path}: extraction failed: {type(exc).__name__}: {exc}")
 
 
-def extract_many(bags, workers: int = 1, names: bag_names.TopicNames = bag_names.TopicNames()) -> list[BagExtraction]:
+def extract_many(bags, workers: int = 1, names: bag_names.TopicNames = bag_names.TopicNames(),
+                 cfg: ExtractConfig = ExtractConfig()) -> list[BagExtraction]:
     """Extract every bag (in ``workers`` processes); failures come back with ``error`` set.
 
-    ``names``: how the bags name the roles (:mod:`ratatouille.bags.names`).
+    ``names``: how the bags name the roles (:mod:`ratatouille.bags.names`); ``cfg``: the rules.
     """
     bags = [str(b) for b in bags]
-    one = partial(_extract_one, names=names)
+    one = partial(_extract_one, names=names, cfg=cfg)
     if workers <= 1 or len(bags) <= 1:
         return [one(b) for b in bags]
     with ProcessPoolExecutor(max_workers=workers) as pool:
@@ -79,7 +82,10 @@ def extract_main(args) -> int:
     except ValueError as exc:
         print(f"ERROR {exc}", file=sys.stderr)
         return 2
-    results = extract_many(args.bags, args.workers, names)
+    cfg = ExtractConfig()
+    if args.no_predict_tracks:
+        cfg = replace(cfg, assembler=replace(cfg.assembler, predict_tracks_to_tick=False))
+    results = extract_many(args.bags, args.workers, names, cfg)
     lines, summary = summary_lines(results)
     for line in lines:
         print(line, file=sys.stderr if line.startswith("ERROR") else sys.stdout)
@@ -97,6 +103,9 @@ def add_subcommand(sub) -> None:
     p.add_argument("bags", nargs="+", help="rosbag2 bag directories (or .mcap files)")
     p.add_argument("--out", required=True, help="dataset .npz")
     p.add_argument("--workers", type=int, default=1, help="parallel processes over bags")
+    p.add_argument("--no-predict-tracks", action="store_true",
+                   help="take track positions as recorded instead of predicting them to each tick "
+                        "(reproduces bags whose state node ran without predict_tracks_to_tick)")
     bag_names.add_arguments(p)
     p.set_defaults(func=extract_main)
 

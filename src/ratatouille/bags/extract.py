@@ -10,6 +10,13 @@ Rules (docs/bags.md):
   header stamps, executed commands (mux output) by receipt, the taught path on arrival, as the
   state node does. A pose or tracks message whose header stamp is older than the previous one
   (out of order) is dropped and counted.
+* Tracks are predicted to each tick with their velocities exactly as the state node does
+  (``assembler.predict_tracks_to_tick``, on by default: the same ``StateAssembler`` code, fed
+  through the same :func:`ratatouille.core.messages.tracks_of_msg`), so the states of a bag
+  recorded with the state node's default equal the ones it published, and training states hold
+  the humans at the tick as deployed ones do. A bag whose state node ran without prediction
+  (every bag recorded before it existed) is reproduced with it off (``ratatouille extract
+  --no-predict-tracks``).
 * Ticks: when the bag holds the state node's output, its stamps are the ticks (the node's
   timer), with the ticks it skipped (inputs stale) filled in at the same period and extended
   before the first and after the last state; otherwise every ``dt`` from the first pose.
@@ -46,7 +53,7 @@ from typing import Iterable, Mapping
 import numpy as np
 
 from ratatouille.core.messages import (header_seconds, policy_state_from_msg, pose_of_odometry, stamp_seconds,
-                                       twist_values)
+                                       tracks_of_msg, twist_values)
 from ratatouille.core import topics
 from ratatouille.core.paths import PathPolyline
 from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
@@ -244,7 +251,7 @@ def _events(data: dict, cfg: ExtractConfig, result: BagExtraction) -> list:
             if kind == "pose":
                 ev.append((t, 1, kind, (s, tuple(pose_of_odometry(m)))))
             else:
-                ev.append((t, 1, kind, (s, {h.id: (h.position.x, h.position.y) for h in m.humans})))
+                ev.append((t, 1, kind, (s, *tracks_of_msg(m))))     # positions, velocities
     for i, (t, m) in enumerate(data[cfg.command_topic]):
         stamp = header_seconds(m)
         ev.append((t, 1, "command", (t, *twist_values(m), t if stamp is None else stamp)))
@@ -276,8 +283,8 @@ class _Replay:
                     asm.set_path(None)
             elif kind == "pose":
                 asm.update_pose(payload[0], payload[1])
-            elif kind == "tracks":
-                asm.update_tracks(payload[0], payload[1])
+            elif kind == "tracks":                 # (stamp, positions[, velocities])
+                asm.update_tracks(*payload)
             elif kind == "command":
                 asm.update_command(payload[0], payload[1], payload[2])
                 self.cmd = payload
