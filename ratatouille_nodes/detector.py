@@ -70,9 +70,11 @@ class DetectorParams:
         Inference threads: the node shares the CPU with the stack.
     sensor_rows, sensor_columns : int
         The sensor's image size (beams x columns per scan, e.g. OS0-128 in 1024x10: 128 x 1024):
-        the network is built for it at start-up, so the first scan with metadata of that size
-        does not wait for it. Metadata of another size still works (built on arrival, logged);
-        0 x 0 builds nothing ahead.
+        the network is built for it at start-up, from the checkpoint's ONNX export for that size
+        (``ratatouille export-onnx CHECKPOINT --size 128x1024``; the node refuses to start
+        without it: the robot never exports at start-up), so the first scan does not wait.
+        Metadata of another size still works: the network is rebuilt once for it when it arrives
+        (an export in memory, logged). 0 x 0 builds nothing ahead.
     reflec_topic, range_topic, metadata_topic, detections_topic : str
     frame_id : str
         Frame of the detections (their label); positions are in the sensor frame, ``os_sensor``.
@@ -177,11 +179,11 @@ class DetectorNode(Node):
         if p.sensor_rows:
             t0 = time.monotonic()
             try:
-                self.detector.prepare(p.sensor_rows, p.sensor_columns)
+                how = self.detector.prepare(p.sensor_rows, p.sensor_columns, allow_export=False)
             except ValueError as exc:
-                raise ParameterError("sensor_rows", str(exc)) from None
+                raise ParameterError("checkpoint", str(exc)) from None
             self.get_logger().info(f"network ({p.backend}) built for {p.sensor_rows} x {p.sensor_columns} "
-                                   f"images in {time.monotonic() - t0:.1f} s")
+                                   f"images {how} in {time.monotonic() - t0:.1f} s")
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
         self._last_error: dict[str, float] = {}
@@ -216,7 +218,7 @@ class DetectorNode(Node):
             return
         t0 = time.monotonic()
         try:
-            self.detector.set_metadata(meta)    # builds the network for this size unless built already
+            how = self.detector.set_metadata(meta)    # builds the network for this size unless built already
         except Exception as exc:  # noqa: BLE001 - torch's and ONNX Runtime's errors alike
             # The parser's bounds should make this unreachable; input never ends the node.
             first = (str(exc).splitlines() or [type(exc).__name__])[0]
@@ -224,8 +226,9 @@ class DetectorNode(Node):
                                     f"could not be used: {first}; no detections")
             self.detector.clear_metadata()
             return
-        self.get_logger().info(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode}); "
-                               f"network ready for that size in {time.monotonic() - t0:.1f} s")
+        level = self.get_logger().warn if how.startswith("exported") else self.get_logger().info
+        level(f"sensor metadata: {meta.height} beams x {meta.width} columns ({meta.lidar_mode}); "
+              f"network for that size {how} ({time.monotonic() - t0:.1f} s)")
 
     def _on_image(self, kind: str, msg: Image) -> None:
         meta = self.detector.metadata

@@ -191,3 +191,28 @@ def test_a_node_refuses_to_start_without_localhost_discovery(module):
     result = subprocess.run([sys.executable, "-m", f"ratatouille_nodes.{module}"], env=env, cwd=ROOT,
                             capture_output=True, text=True, timeout=180)
     assert _refusal(result) == f"{module}: refusing to start: ROS_AUTOMATIC_DISCOVERY_RANGE must be LOCALHOST"
+
+
+def test_detector_without_an_onnx_export_for_its_sensor_refuses(tmp_path):
+    """The robot never exports at start-up: a checkpoint with no export for the configured sensor
+    size is refused with the command that writes it; with the export beside it, the node starts."""
+    import shutil
+
+    ckpt = tmp_path / "detector.pth"
+    shutil.copyfile(ROOT / "models" / "yolox_nano_person.pth", ckpt)
+    line = _refusal(_start("detector", f"checkpoint:={ckpt}"))
+    assert line.startswith("detector: refusing to start: checkpoint: ") and "no ONNX export for 128 x 1024" in line
+    assert "ratatouille export-onnx" in line, line
+    line = _refusal(_start("detector", f"checkpoint:={ckpt}", "sensor_rows:=64", "sensor_columns:=1024"))
+    assert "no ONNX export for 64 x 1024" in line, line
+    # An export is bound to the checkpoint's bytes (SHA-256), not its name: the shipped one fits the copy.
+    (tmp_path / "log").mkdir()
+    shutil.copyfile(ROOT / "models" / "yolox_nano_person.128x1024.onnx", tmp_path / "detector.128x1024.onnx")
+    proc = NodeProcess("detector", unique_domain(), tmp_path / "log", params={"checkpoint": str(ckpt)})
+    try:
+        deadline = time.monotonic() + 120.0
+        while "waiting for" not in proc.log() and proc.alive() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert "images from its export" in proc.log() and proc.alive(), proc.log()[-2000:]
+    finally:
+        proc.stop()

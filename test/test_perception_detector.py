@@ -101,7 +101,7 @@ def test_tracks_from_detections_follow_the_people(detector):
 
 def test_backends_agree_on_the_conformance_vector():
     """The official conformance vector (test/data/yolox) through ONNX Runtime and torch."""
-    from ratatouille.perception.detector import _onnx_runner
+    from ratatouille.perception.detector import _onnx_runner, export_onnx
     from ratatouille.perception.yolox import YOLOX, load_yolox_state_dict, yolox_config
 
     z = np.load(ROOT / "test" / "data" / "yolox" / "yolox_nano_vector.npz")
@@ -110,7 +110,7 @@ def test_backends_agree_on_the_conformance_vector():
     x = torch.from_numpy(z["input"])
     with torch.no_grad():
         ref = model(x).numpy()[0]
-    out = _onnx_runner(model, x, threads=1)(x)
+    out = _onnx_runner(export_onnx(model, 64, 256), threads=1)(x)
     assert out.shape == ref.shape == z["output"].shape[1:]
     assert np.abs(out - ref).max() < 1e-4
     assert np.abs(out - z["output"][0]).max() < 1e-4
@@ -141,3 +141,32 @@ def test_network_prepared_ahead_is_not_rebuilt_when_metadata_arrives():
     assert det._net is built and len(det._runners) == 1
     with pytest.raises(ValueError, match="not a multiple of the network stride"):
         det.prepare(100, 1024)
+
+
+def test_onnx_exports_are_bound_to_their_checkpoint_and_size(tmp_path):
+    import shutil
+
+    from ratatouille.perception.detector import onnx_path_for, write_onnx
+
+    renderer = make_renderer(1024)
+    h, w = renderer.meta.height, renderer.meta.width
+    ckpt = tmp_path / "d.pth"
+    shutil.copyfile(MODEL, ckpt)
+    det = PersonDetector.from_checkpoint(ckpt)
+    with pytest.raises(ValueError, match=r"no ONNX export for 128 x 1024 .*ratatouille export-onnx"):
+        det.prepare(h, w, allow_export=False)
+    # an export of another checkpoint under this one's name
+    other = tmp_path / "other.pth"
+    torch.save({**torch.load(ckpt, weights_only=True), "extra": 1}, other)
+    write_onnx(other, h, w, out=onnx_path_for(ckpt, h, w))
+    with pytest.raises(ValueError, match="exported from another checkpoint"):
+        det.prepare(h, w, allow_export=False)
+    # the right checkpoint but another size's file renamed
+    write_onnx(ckpt, 64, 1024, out=onnx_path_for(ckpt, h, w))
+    with pytest.raises(ValueError, match="is for 64x1024 images, not 128x1024"):
+        det.prepare(h, w, allow_export=False)
+    write_onnx(ckpt, h, w)
+    assert det.prepare(h, w, allow_export=False) == "from its export"
+    # sensor metadata of another size: rebuilt once, in memory, and said so
+    assert det.set_metadata(make_renderer(512).meta).startswith("exported in memory")
+    assert det.set_metadata(make_renderer(512).meta) == "built before"

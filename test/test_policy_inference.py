@@ -79,28 +79,30 @@ def test_shipped_onnx_belongs_to_the_shipped_checkpoint():
     np.testing.assert_allclose(session.infer(state)[1], ref.infer(state)[1], atol=TOL)
 
 
-def test_stale_onnx_file_is_not_used(tmp_path, caplog):
-    first, second = tmp_path / "a.pt", tmp_path / "b.pt"
-    save_policy(first, fresh(seed=1))
-    save_policy(second, fresh(seed=2))
-    write_onnx(first, onnx_path_for(second))      # b.onnx holds a's network
-    state = random_state(np.random.default_rng(5), 4)
-    want = TorchInference(fresh(seed=2)).infer(state)[1]
-    with caplog.at_level("WARNING"):
-        got = load_inference(second, "onnxruntime").infer(state)[1]
-    assert "exported from another checkpoint" in caplog.text
-    np.testing.assert_allclose(got, want, atol=TOL)
-    with pytest.raises(CheckpointError, match="exported from another checkpoint"):
-        load_inference(second, "onnxruntime", onnx_file=onnx_path_for(second))
-    with pytest.raises(CheckpointError, match="does not exist"):
-        load_inference(second, "onnxruntime", onnx_file=tmp_path / "none.onnx")
-
-
-def test_missing_onnx_file_is_exported_in_memory(tmp_path):
+def test_every_saved_policy_has_its_own_export(tmp_path):
     path = save_policy(tmp_path / "p.pt", fresh(seed=6))
-    assert not onnx_path_for(path).exists()
     session = load_inference(path, "onnxruntime")
     assert session.name == "onnxruntime" and session.checkpoint_sha256 == file_sha256(path)
+    state = random_state(np.random.default_rng(5), 4)
+    np.testing.assert_allclose(session.infer(state)[1], TorchInference(fresh(seed=6)).infer(state)[1], atol=TOL)
+
+
+def test_stale_or_missing_onnx_file_is_refused_with_the_fix(tmp_path):
+    """The robot never exports at start-up: a file of another checkpoint, or none, is refused."""
+    first, second = tmp_path / "a.pt", tmp_path / "b.pt"
+    save_policy(first, fresh(seed=1))
+    save_policy(second, fresh(seed=2), onnx=False)
+    assert not onnx_path_for(second).exists()
+    with pytest.raises(CheckpointError, match=r"no ONNX export of .*b\.pt .*ratatouille export-onnx"):
+        load_inference(second, "onnxruntime")
+    write_onnx(first, onnx_path_for(second))      # b.onnx holds a's network
+    with pytest.raises(CheckpointError, match="exported from another checkpoint.*ratatouille export-onnx"):
+        load_inference(second, "onnxruntime")
+    write_onnx(second)                            # the command's fix
+    state = random_state(np.random.default_rng(5), 4)
+    np.testing.assert_allclose(load_inference(second, "onnxruntime").infer(state)[1],
+                               TorchInference(fresh(seed=2)).infer(state)[1], atol=TOL)
+    assert load_inference(second, "torch").name == "torch"      # torch needs no export
 
 
 def test_corrupt_onnx_file_is_refused(tmp_path):

@@ -7,7 +7,7 @@
 ``ratatouille extract`` / ``collect-bags`` / ``replay`` / ``bag-check``   bags (docs/bags.md)
 ``ratatouille scenes``   procedural scenes (the generator, docs/simulator.md)
 ``ratatouille contract`` write the state contract beside a policy checkpoint
-``ratatouille export-onnx``  export a policy checkpoint for ONNX Runtime (the policy node's backend)
+``ratatouille export-onnx``  export a policy or detector checkpoint for the nodes' ONNX Runtime backend
 ``ratatouille stack-eval``  the ROS stack closed loop on simulator episodes (the main job)
 ``ratatouille eval``     closed-loop evaluation in the simulator (:mod:`ratatouille.sim.cli`)
 ``ratatouille collect``  simulated demonstrations into a dataset
@@ -81,11 +81,26 @@ def _cmd_contract(args: argparse.Namespace) -> int:
 
 
 def _cmd_export_onnx(args: argparse.Namespace) -> int:
-    from .policy.inference import load_inference, write_onnx
+    from .policy.checkpoint import FORMAT, safe_torch_load
 
-    path = write_onnx(args.checkpoint, args.out)
-    session = load_inference(args.checkpoint, "onnxruntime", onnx_file=path)    # checks it loads and matches
-    print(f"{path}: from {args.checkpoint} (SHA-256 {session.checkpoint_sha256[:12]})")
+    payload = safe_torch_load(args.checkpoint)
+    if isinstance(payload, dict) and payload.get("format") == FORMAT:
+        from .policy.inference import load_inference, write_onnx
+
+        path = write_onnx(args.checkpoint, args.out)
+        session = load_inference(args.checkpoint, "onnxruntime", onnx_file=path)   # loads and matches
+        print(f"{path}: policy from {args.checkpoint} (SHA-256 {session.checkpoint_sha256[:12]})")
+        return 0
+    from .core.contract import file_sha256
+    from .perception.detector import DEFAULT_SIZE, check_export, write_onnx as write_detector_onnx
+
+    try:
+        height, width = (int(v) for v in args.size.lower().split("x")) if args.size else DEFAULT_SIZE
+    except ValueError:
+        raise ValueError(f"--size must be ROWSxCOLUMNS (e.g. 128x1024), got {args.size!r}") from None
+    path = write_detector_onnx(args.checkpoint, height, width, args.out, args.model_name or None)
+    check_export(path, file_sha256(args.checkpoint), height, width)
+    print(f"{path}: detector from {args.checkpoint} for {height} x {width} images")
     return 0
 
 
@@ -136,9 +151,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("checkpoint")
     p.set_defaults(func=_cmd_contract)
 
-    p = sub.add_parser("export-onnx", help="export a policy checkpoint to ONNX beside it (NAME.onnx)")
+    p = sub.add_parser("export-onnx", help="export a policy (NAME.onnx) or detector (NAME.ROWSxCOLS.onnx) "
+                                           "checkpoint to ONNX beside it, for the nodes' ONNX Runtime backend")
     p.add_argument("checkpoint")
     p.add_argument("--out", help="where to write it (default: beside the checkpoint)")
+    p.add_argument("--size", help="detector: the sensor's image size ROWSxCOLUMNS (default 128x1024)")
+    p.add_argument("--model-name", default="", help="detector, official checkpoints: nano, tiny, s, ...")
     p.set_defaults(func=_cmd_export_onnx)
 
     from ratatouille.bags.cli import add_check_subcommand as add_bag_check

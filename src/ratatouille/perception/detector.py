@@ -5,9 +5,13 @@ The network runs on one of two backends (:data:`BACKENDS`), built once per image
 the first scan does not wait for it):
 
 ``onnxruntime``
-    The network exported to ONNX for that size (0.7 s) and run by ONNX Runtime: about 2x the
-    speed of the frozen trace on one CPU thread, outputs within about 2e-4 pixel of torch
-    (bench/detector_latency.py measures both in one run).
+    The network exported to ONNX for that size and run by ONNX Runtime: about 2x the speed of
+    the frozen trace on one CPU thread, outputs within about 2e-4 pixel of torch
+    (bench/detector_latency.py measures both in one run). A checkpoint's exports sit beside it,
+    one per image size (``models/x.pth`` -> ``models/x.128x1024.onnx``, written by ``ratatouille
+    export-onnx``), each recording the checkpoint's SHA-256 and its size. :meth:`prepare` takes
+    the matching file; with ``allow_export`` it exports in memory instead (0.7 s), which the node
+    allows only when sensor metadata of another size arrives, never at start-up.
 ``torch``
     A TorchScript trace of the network, frozen (constants folded, BatchNorm fused), or the
     eager model with ``freeze=False``: the reference.
@@ -33,24 +37,79 @@ from .yolox import YOLOX, load_checkpoint, postprocess
 BACKENDS = ("onnxruntime", "torch")
 #: ONNX opset of the detector's exports.
 OPSET = 17
+#: Metadata keys of an export: the checkpoint's SHA-256 and the image size, "HxW".
+SHA_KEY, SIZE_KEY = "checkpoint_sha256", "image_size"
+#: The sensor size the shipped exports are made for (OS0-128 in 1024x10 or 1024x20).
+DEFAULT_SIZE = (128, 1024)
 
 
-def _onnx_runner(model: YOLOX, example: torch.Tensor, threads: int) -> Callable[[torch.Tensor], np.ndarray]:
-    """An ONNX Runtime session of ``model`` for images shaped like ``example``: x -> (N, 5 + C)."""
-    import onnxruntime as ort
+def onnx_path_for(checkpoint: str | Path, height: int, width: int) -> Path:
+    """``models/x.pth`` -> ``models/x.128x1024.onnx``."""
+    p = Path(checkpoint)
+    return p.with_name(f"{p.stem}.{height}x{width}.onnx")
+
+
+def export_onnx(model: YOLOX, height: int, width: int, checkpoint_sha256: str = "") -> bytes:
+    """The network as an ONNX model for (1, 3, ``height``, ``width``) images, with its provenance."""
+    import onnx   # export-time only
 
     buffer = io.BytesIO()
     with warnings.catch_warnings(), torch.no_grad():
         warnings.simplefilter("ignore")     # the tracer's notes on Python-int shapes: fixed here
-        torch.onnx.export(model, (example,), buffer, dynamo=False, opset_version=OPSET,
-                          input_names=["image"], output_names=["predictions"])
+        torch.onnx.export(model.eval(), (torch.zeros(1, 3, height, width),), buffer, dynamo=False,
+                          opset_version=OPSET, input_names=["image"], output_names=["predictions"])
+    proto = onnx.load_from_string(buffer.getvalue())
+    for key, value in ((SHA_KEY, checkpoint_sha256), (SIZE_KEY, f"{height}x{width}")):
+        entry = proto.metadata_props.add()
+        entry.key, entry.value = key, value
+    return proto.SerializeToString()
+
+
+def write_onnx(checkpoint: str | Path, height: int, width: int, out: str | Path | None = None,
+               name: str | None = None) -> Path:
+    """Export the detector checkpoint for ``height`` x ``width`` images beside it (or to ``out``)."""
+    from ratatouille.core.contract import file_sha256
+
+    model, _ = load_checkpoint(checkpoint, name)
+    out = Path(out) if out else onnx_path_for(checkpoint, height, width)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_bytes(export_onnx(model, height, width, file_sha256(checkpoint)))
+    tmp.replace(out)
+    return out
+
+
+def _session(model: bytes, threads: int):
+    import onnxruntime as ort
+
     options = ort.SessionOptions()
     options.intra_op_num_threads = threads
     options.inter_op_num_threads = 1
     options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
     options.log_severity_level = 3
-    session = ort.InferenceSession(buffer.getvalue(), options, providers=["CPUExecutionProvider"])
+    return ort.InferenceSession(model, options, providers=["CPUExecutionProvider"])
+
+
+def _onnx_runner(model: bytes, threads: int) -> Callable[[torch.Tensor], np.ndarray]:
+    """An ONNX Runtime session of an exported network: x -> (N, 5 + C)."""
+    session = _session(model, threads)
     return lambda x: session.run(None, {"image": x.numpy()})[0][0]
+
+
+def check_export(path: Path, checkpoint_sha256: str, height: int, width: int) -> bytes:
+    """The bytes of the export at ``path`` if it is this checkpoint's for this size; ValueError saying why not."""
+    fix = f"`ratatouille export-onnx CHECKPOINT --size {height}x{width}` writes it"
+    if not path.is_file():
+        raise ValueError(f"{path}: no ONNX export for {height} x {width} images ({fix})")
+    data = path.read_bytes()
+    try:
+        found = _session(data, 1).get_modelmeta().custom_metadata_map
+    except Exception as exc:  # noqa: BLE001 - ONNX Runtime's own exception types
+        raise ValueError(f"{path}: ONNX Runtime cannot load it ({str(exc).splitlines()[0][:160]})") from None
+    if found.get(SHA_KEY) != checkpoint_sha256:
+        raise ValueError(f"{path} was exported from another checkpoint ({fix})")
+    if found.get(SIZE_KEY) != f"{height}x{width}":
+        raise ValueError(f"{path} is for {found.get(SIZE_KEY)} images, not {height}x{width} ({fix})")
+    return data
 
 
 @dataclass
@@ -86,17 +145,22 @@ class PersonDetector:
         (bench/detector_latency.py); outputs agree to about 1e-4 pixel.
     threads : int
         onnxruntime backend: the session's threads (torch's are set process-wide by the caller).
+    source : Path, optional
+        The checkpoint file the model came from: its exports are looked up beside it.
     """
 
     def __init__(self, model: YOLOX, channels: str = "reflec_range", person_class: int = 0,
                  score_threshold: float = 0.3, nms_iou: float = 0.45, rule: PositionRule = PositionRule(),
-                 freeze: bool = True, backend: str = "onnxruntime", threads: int = 1):
+                 freeze: bool = True, backend: str = "onnxruntime", threads: int = 1,
+                 source: str | Path | None = None):
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
         self.model = model.eval()
         self.freeze = freeze
         self.backend = backend
         self.threads = threads
+        self.source = Path(source) if source else None
+        self._source_sha = None
         self._net: Callable[[torch.Tensor], np.ndarray] | None = None
         self._runners: dict[tuple[int, int], Callable[[torch.Tensor], np.ndarray]] = {}
         self.channels = channels
@@ -112,33 +176,55 @@ class PersonDetector:
         model, meta = load_checkpoint(path, name)
         kwargs.setdefault("channels", meta.get("channels", "gray"))
         kwargs.setdefault("person_class", int(meta.get("person_class", 0)))
-        return cls(model, **kwargs)
+        return cls(model, source=path, **kwargs)
 
-    def prepare(self, height: int, width: int) -> None:
-        """Build the network runner for ``height`` x ``width`` images now (kept for later frames)."""
+    def prepare(self, height: int, width: int, allow_export: bool = True) -> str:
+        """Build the network runner for ``height`` x ``width`` images now (kept for later frames).
+
+        onnxruntime backend: the checkpoint's export for that size (:func:`onnx_path_for`); when
+        there is none (or the model has no file), an export in memory if ``allow_export``, else
+        ValueError naming the command that writes it. Returns how it was built, for the log.
+        """
         stride = max(self.model.config.strides)
         if height % stride or width % stride:
             raise ValueError(f"image {height} x {width} is not a multiple of the network stride {stride}")
         if (height, width) in self._runners:
-            return
+            return "built before"
         example = torch.zeros(1, 3, height, width)
         if self.backend == "onnxruntime":
-            self._runners[height, width] = _onnx_runner(self.model, example, self.threads)
-        elif self.freeze:
+            how = "from its export"
+            try:
+                if self.source is None:
+                    raise ValueError("the model has no checkpoint file to find exports beside")
+                if self._source_sha is None:
+                    from ratatouille.core.contract import file_sha256
+                    self._source_sha = file_sha256(self.source)
+                data = check_export(onnx_path_for(self.source, height, width), self._source_sha, height, width)
+            except ValueError as exc:
+                if not allow_export:
+                    raise
+                data, how = export_onnx(self.model, height, width), f"exported in memory ({exc})"
+            self._runners[height, width] = _onnx_runner(data, self.threads)
+            return how
+        if self.freeze:
             with torch.inference_mode():
                 net = torch.jit.freeze(torch.jit.trace(self.model, example))
             self._runners[height, width] = lambda x: net(x)[0].numpy()
         else:
             self._runners[height, width] = lambda x: self.model(x)[0].numpy()
+        return "traced" if self.freeze else "eager"
 
-    def set_metadata(self, meta: OusterMetadata) -> None:
+    def set_metadata(self, meta: OusterMetadata) -> str:
+        """Use ``meta``'s sensor from now on; returns how its network was built (:meth:`prepare`)."""
         self._meta = meta
         self._proj = Projection(meta)
         self._net = None
         stride = max(self.model.config.strides)
-        if meta.height % stride == 0 and meta.width % stride == 0:
-            self.prepare(meta.height, meta.width)
-            self._net = self._runners[meta.height, meta.width]
+        if meta.height % stride or meta.width % stride:
+            return "not built: the size is not a multiple of the network stride"
+        how = self.prepare(meta.height, meta.width)
+        self._net = self._runners[meta.height, meta.width]
+        return how
 
     def clear_metadata(self) -> None:
         """Forget the sensor metadata: frames are rejected until :meth:`set_metadata` again."""

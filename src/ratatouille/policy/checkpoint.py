@@ -40,11 +40,14 @@ def policy_payload(policy: RatatouillePolicy, meta: dict | None = None) -> dict:
             "meta": json.dumps(meta or {})}
 
 
-def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None = None) -> Path:
-    """Write a policy file atomically, and its state contract beside it; returns its path.
+def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None = None,
+                onnx: bool = True) -> Path:
+    """Write a policy file atomically, its state contract and its ONNX export beside it; returns its path.
 
     The contract (:mod:`ratatouille.core.contract`) lets the torch-free state node build states
-    to this checkpoint's period and shape, or refuse to start when its parameters disagree.
+    to this checkpoint's period and shape, or refuse to start when its parameters disagree. The
+    ONNX export (``NAME.onnx``, :mod:`ratatouille.policy.inference`, carrying this file's SHA-256)
+    is what the policy node runs on ONNX Runtime; the robot never exports at start-up.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -52,6 +55,10 @@ def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None =
     torch.save(policy_payload(policy, meta), tmp)
     tmp.replace(path)
     write_policy_contract(path, policy.config)
+    if onnx:
+        from .inference import write_onnx     # imports onnx: only when a file is written
+
+        write_onnx(path, policy=policy)
     return path
 
 

@@ -17,16 +17,16 @@ The export runs the human GRU on every padded row (``skip_padded=False``, see
 a state with no humans is fed one padded row with length 0, masked out by the attention as in
 training, so the graph never sees an empty batch.
 
-An exported file sits beside its checkpoint (``models/x.pt`` -> ``models/x.onnx``,
-``ratatouille export-onnx``) and records the checkpoint's SHA-256 in its metadata. A file whose
-hash does not match (the checkpoint was retrained or replaced) is not used: the loader exports
-the checkpoint again in memory, which takes a second or two at start-up, and says so.
+An exported file sits beside its checkpooint (``models/x.pt`` -> ``models/x.onnx``), written by
+:func:`~ratatouille.policy.save_policy` with every policy file and by ``ratatouille
+export-onnx`` for older ones, and records the checkpoint's SHA-256 in its metadata. The robot
+never exports at start-up: a missing file, or one whose hash does not match (the checkpoint was
+retrained or replaced), is refused with the command that makes the right one.
 """
 
 from __future__ import annotations
 
 import io
-import logging
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,9 +48,6 @@ OPSET = 17
 #: Metadata key of an exported file: the SHA-256 of the checkpoint it was exported from.
 SHA_KEY = "checkpoint_sha256"
 OUTPUTS = ("logits", "chunks")
-
-log = logging.getLogger(__name__)
-
 
 class PolicyInference(Protocol):
     """What the policy node needs of a backend."""
@@ -130,10 +127,13 @@ def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes
     return model.SerializeToString()
 
 
-def write_onnx(checkpoint: str | Path, out: str | Path | None = None) -> Path:
-    """Export the policy file ``checkpoint`` to ``out`` (default: beside it, ``.onnx``), atomically."""
+def write_onnx(checkpoint: str | Path, out: str | Path | None = None,
+               policy: RatatouillePolicy | None = None) -> Path:
+    """Export the policy file ``checkpoint`` to ``out`` (default: beside it, ``.onnx``), atomically.
+
+    ``policy``: the network already loaded from that file (saves loading it again)."""
     out = Path(out) if out else onnx_path_for(checkpoint)
-    data = export_onnx(load_policy(checkpoint), file_sha256(checkpoint))
+    data = export_onnx(policy if policy is not None else load_policy(checkpoint), file_sha256(checkpoint))
     tmp = out.with_name(out.name + ".tmp")
     tmp.write_bytes(data)
     tmp.replace(out)
@@ -187,15 +187,15 @@ def load_inference(checkpoint: str | Path, backend: str = "onnxruntime", threads
                    onnx_file: str | Path | None = None) -> PolicyInference:
     """The backend ``backend`` for the policy file ``checkpoint``.
 
-    ``onnxruntime`` uses ``onnx_file`` (default: the ``.onnx`` beside the checkpoint) when it
-    was exported from this very checkpoint (its recorded SHA-256), and otherwise exports the
-    checkpoint in memory, logging why.
+    ``onnxruntime`` runs ``onnx_file`` (default: the ``.onnx`` beside the checkpoint), which must
+    have been exported from this very checkpoint (its recorded SHA-256).
 
     Raises
     ------
     CheckpointError
         An unusable checkpoint (see :func:`~ratatouille.policy.load_policy`), or an ONNX file
-        given explicitly that ONNX Runtime cannot load or that belongs to another checkpoint.
+        that is missing, that ONNX Runtime cannot load, or that belongs to another checkpoint;
+        the message names the command that writes the right one.
     ValueError
         An unknown backend.
     """
@@ -207,17 +207,12 @@ def load_inference(checkpoint: str | Path, backend: str = "onnxruntime", threads
         return TorchInference(policy)
     sha = file_sha256(checkpoint)
     path = Path(onnx_file) if onnx_file else onnx_path_for(checkpoint)
-    if path.is_file():
-        session = OnnxInference(path.read_bytes(), policy.config, threads)
-        if session.checkpoint_sha256 == sha:
-            return session
-        why = (f"{path} was exported from another checkpoint (SHA-256 "
-               f"{session.checkpoint_sha256[:12] or 'not recorded'}, {checkpoint} is {sha[:12]})")
-        if onnx_file:
-            raise CheckpointError(why)
-    else:
-        why = f"{path} does not exist"
-        if onnx_file:
-            raise CheckpointError(why)
-    log.warning("%s: exporting %s to ONNX in memory (ratatouille export-onnx writes the file)", why, checkpoint)
-    return OnnxInference(export_onnx(policy, sha), policy.config, threads)
+    fix = f"`ratatouille export-onnx {checkpoint}` writes it"
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no ONNX export of {checkpoint} ({fix})")
+    session = OnnxInference(path.read_bytes(), policy.config, threads)
+    if session.checkpoint_sha256 != sha:
+        raise CheckpointError(f"{path} was exported from another checkpoint (SHA-256 "
+                              f"{session.checkpoint_sha256[:12] or 'not recorded'}; {checkpoint} is "
+                              f"{sha[:12]}): {fix}")
+    return session
