@@ -20,6 +20,7 @@ from run_study import RESULTS, ROOT, load_study  # noqa: E402
 
 from ratatouille.policy import load_policy  # noqa: E402
 from ratatouille.policy.checkpoint import write_policy_contract  # noqa: E402
+from ratatouille.policy.inference import write_onnx  # noqa: E402
 
 MODEL = ROOT / "models" / "ratatouille_cpu.pt"
 CARD = ROOT / "models" / "ratatouille_cpu.md"
@@ -49,6 +50,7 @@ def main() -> int:
     shutil.copyfile(ROOT / best["checkpoint"], MODEL)
     # The state node reads the shipped model's state contract beside it (ratatouille.core.contract).
     write_policy_contract(MODEL, load_policy(MODEL).config)
+    write_onnx(MODEL)          # the policy node's ONNX Runtime backend reads it (checked by hash)
     run, o, data = best["run"], best["overall"], json.loads((RESULTS / "data_large.json").read_text())
     spec = study["datasets"]["large"]
     others = ", ".join(f"{r['run']['name']} {r['overall']['normalized_reward']:.3f}" for r in runs if r is not best)

@@ -64,6 +64,7 @@ def main() -> int:
         shutil.copyfile(MODEL, V1)
         shutil.copyfile(MODEL.with_suffix(".md"), V1.with_suffix(".md"))
         write_policy_contract(V1, load_policy(V1).config)
+        write_onnx(V1)
     shutil.copyfile(ROOT / best["checkpoint"], MODEL)
     write_policy_contract(MODEL, load_policy(MODEL).config)
     write_onnx(MODEL)          # the policy node's ONNX Runtime backend reads it (checked by hash)
