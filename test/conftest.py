@@ -15,9 +15,27 @@ def _seed_everything():
 
 
 # Under CI=true a skip is a failure: a missing ROS install, model or bag must not leave the run
-# green with fewer tests. Only tests marked ``external_data`` (data kept beside the repository,
-# which a clone alone does not have) may still skip, and they are counted in the summary.
+# green with fewer tests. Tests marked ``external_data`` read data kept beside the repository
+# (``../shared``, or RATATOUILLE_EXTERNAL_DATA), which a clone alone does not have: where it is
+# absent they are deselected at collection, said in the run's header and counted in its summary
+# as "deselected", never skipped.
 CI = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
+EXTERNAL_DATA = Path(os.environ.get("RATATOUILLE_EXTERNAL_DATA")
+                     or Path(__file__).resolve().parents[2] / "shared")
+
+
+def pytest_report_header(config):
+    state = "present" if EXTERNAL_DATA.is_dir() else "absent: tests marked external_data are deselected"
+    return f"external data {EXTERNAL_DATA}: {state}"
+
+
+def pytest_collection_modifyitems(config, items):
+    if EXTERNAL_DATA.is_dir():
+        return
+    external = [item for item in items if "external_data" in item.keywords]
+    if external:
+        config.hook.pytest_deselected(items=external)
+        items[:] = [item for item in items if "external_data" not in item.keywords]
 
 
 def _skip_reason(report) -> str:
@@ -29,7 +47,7 @@ def _skip_reason(report) -> str:
 def pytest_runtest_makereport(item, call):
     outcome = yield
     report = outcome.get_result()
-    if CI and report.skipped and not hasattr(report, "wasxfail") and "external_data" not in item.keywords:
+    if CI and report.skipped and not hasattr(report, "wasxfail"):
         report.outcome = "failed"
         report.longrepr = f"skipped under CI=true, which counts as a failure: {_skip_reason(report)}"
 
