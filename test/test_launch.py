@@ -1,15 +1,20 @@
-"""The launcher: stack files, loud stop when a node dies, clean Ctrl-C."""
+"""The launcher: stack files, loud stop when a node dies, clean Ctrl-C.
+
+The stack tests wait for what shows the nodes running -- a probe on the stack's domain hears
+each node's timer output (the MPC node's command, the bridge's /clock), which only a spinning
+node publishes -- with a generous deadline, never a fixed sleep.
+"""
 
 import io
+import os
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
 from ratatouille.stack.launch import Launcher, load_stack, parse_overrides, stack_env
-from ros_harness import ROOT, unique_domain
+from ros_harness import ROOT, Probe, unique_domain
 
 STACK = """
 name: two-nodes
@@ -24,6 +29,30 @@ nodes:
     ends_stack: true
     set: {scenario: straight_s1_d0, ready_timeout: 600.0}
 """
+
+#: How long the stack's nodes may take to start on a loaded machine (a deadline, not a pace).
+START_DEADLINE_S = 90.0
+
+
+def wait_until_spinning(domain: int, command_topic: str, procs) -> str:
+    """Block until both nodes of STACK publish from their timers (so each is spinning): the MPC
+    node's command on ``command_topic`` and the bridge's /clock. Returns "" or, when a process in
+    ``procs`` exits first or START_DEADLINE_S passes, what was missing."""
+    from geometry_msgs.msg import Twist
+    from rosgraph_msgs.msg import Clock
+
+    from ratatouille_nodes.common import RELIABLE_QOS
+
+    probe = Probe(domain, "launch_probe")
+    try:
+        commands = probe.listen(Twist, command_topic, RELIABLE_QOS)
+        clock = probe.listen(Clock, "/clock", 10)
+        probe.spin_until(lambda: bool(commands and clock) or any(p.poll() is not None for p in procs),
+                         START_DEADLINE_S)
+    finally:
+        probe.close()
+    missing = [what for what, box in (("mpc command", commands), ("bridge /clock", clock)) if not box]
+    return f"not heard: {', '.join(missing)} (a process exited, or {START_DEADLINE_S:.0f} s passed)" if missing else ""
 
 
 def test_stack_file_errors_name_the_problem(tmp_path):
@@ -80,11 +109,13 @@ def test_a_node_dying_stops_the_whole_stack_loudly(tmp_path):
     stack_file = tmp_path / "s.yaml"
     stack_file.write_text(STACK)
     echo = io.StringIO()
-    launcher = Launcher(load_stack(stack_file), stack_env(unique_domain()), log_dir=tmp_path / "logs", echo=echo)
+    domain = unique_domain()
+    launcher = Launcher(load_stack(stack_file), stack_env(domain), log_dir=tmp_path / "logs", echo=echo)
     launcher.start()
     try:
-        time.sleep(4.0)  # let both come up
+        missing = wait_until_spinning(domain, "/vtr/command", launcher.procs.values())
         assert all(p.poll() is None for p in launcher.procs.values()), echo.getvalue()[-2000:]
+        assert not missing, missing + "\n" + echo.getvalue()[-2000:]
         launcher.procs["mpc"].kill()
         rc = launcher.wait(timeout=30)
     finally:
@@ -99,20 +130,38 @@ def test_ctrl_c_stops_every_node(tmp_path):
     stack_file = tmp_path / "s.yaml"
     stack_file.write_text(STACK)
     marker = f"/vtr/command_{tmp_path.name}"     # a unique argument to find the node processes by
-    env = stack_env(unique_domain())
+    domain = unique_domain()
+    env = stack_env(domain)
+    log_path = tmp_path / "launch.log"            # a file, not a pipe: nothing blocks on a full buffer
+    log = log_path.open("w")
     proc = subprocess.Popen([sys.executable, "-m", "ratatouille.cli", "launch", str(stack_file),
                              "--set", f"mpc.command_topic={marker}"], env=env, cwd=ROOT,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                            stdout=log, stderr=subprocess.STDOUT, text=True)
+
     def node_pids():
         return subprocess.run(["pgrep", "-f", f"command_topic:={marker}"], capture_output=True, text=True).stdout.split()
 
-    deadline = time.monotonic() + 60.0
-    while not node_pids() and time.monotonic() < deadline:
-        time.sleep(0.5)
-    assert node_pids(), "the mpc node did not start"
-    time.sleep(2.0)  # let the nodes finish starting, so the interrupt meets running spins
-    proc.send_signal(signal.SIGINT)
-    out, _ = proc.communicate(timeout=30)
+    try:
+        # Both nodes spinning (so the interrupt meets running spins, not a node still importing).
+        missing = wait_until_spinning(domain, marker, [proc])
+        assert proc.poll() is None, log_path.read_text()[-2000:]
+        assert not missing, missing + "\n" + log_path.read_text()[-2000:]
+        # Found by its arguments now, or the last check would prove nothing.
+        assert node_pids(), "the mpc node's process is not found by its arguments"
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=60)                     # the launcher's own grace period is 5 s
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        log.close()
+        left = node_pids()                        # after the launcher has exited
+        for pid in left:                          # this test's own nodes (found by its marker)
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+    out = log_path.read_text()
     assert proc.returncode == 130, out[-2000:]
     assert "Ctrl-C: stopping every node" in out
-    assert node_pids() == [], "a node outlived the launcher"
+    assert left == [], "a node outlived the launcher"
