@@ -1,19 +1,36 @@
 """The recorder node over real DDS: SIGKILLed mid-recording, its bag still opens with rosbags'
-AnyReader and holds every message up to about a second (one checkpoint) before the kill."""
+AnyReader and holds every message its checkpoints had put on disk before the kill.
+
+No test here passes or fails on a sleep being long enough: they wait, with generous deadlines,
+for what the recorder writes (``metadata.yaml``, replaced atomically at every checkpoint)."""
 
 from __future__ import annotations
 
 import signal
-import time
 from pathlib import Path
 
-import pytest
+import yaml
 
 from ros_harness import NodeProcess, Probe, unique_domain
 
 from rosbags.highlevel import AnyReader
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: How long the recorder may take to start, hear a publisher or checkpoint on a loaded machine:
+#: a deadline, not a pace (it checkpoints every ``flush_period_s``).
+DEADLINE_S = 60.0
+
+
+def on_disk(bag: Path) -> dict:
+    """The bag's last checkpoint as ``metadata.yaml`` says: topic -> (message count, offers);
+    {} before the first. The file is replaced atomically, and only after the MCAP data it counts."""
+    try:
+        meta = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    except FileNotFoundError:
+        return {}
+    return {t["topic_metadata"]["name"]: (t["message_count"], t["topic_metadata"]["offered_qos_profiles"])
+            for t in meta["topics_with_message_count"]}
 
 
 def test_sigkilled_recorder_node_leaves_a_readable_bag(tmp_path):
@@ -27,41 +44,57 @@ def test_sigkilled_recorder_node_leaves_a_readable_bag(tmp_path):
                       params={"bag": str(bag), "topics": ["/vtr/command"], "flush_period_s": 1.0})
     probe = Probe(domain, "mpc_probe")
     pub = probe.node.create_publisher(Twist, "/vtr/command", RELIABLE_QOS)
+    sent = {"n": 0, "warm": 0}
+
+    def send(numbered: bool) -> None:
+        """One message: warm-up ones carry -1, the counted ones 0, 1, 2, ..."""
+        msg = Twist()
+        msg.linear.x = float(sent["n"]) if numbered else -1.0
+        pub.publish(msg)
+        sent["n" if numbered else "warm"] += 1
+        probe.spin_for(0.05)    # 20 Hz: the recorder's depth-10 queue rides out a 0.5 s stall
+
+    def count() -> int:
+        return on_disk(bag).get("/vtr/command", (0, None))[0]
+
+    def until(predicate, numbered: bool) -> bool:
+        """Keep sending until ``predicate()`` or DEADLINE_S (False)."""
+        return probe.spin_until(lambda: bool(predicate() or send(numbered)), DEADLINE_S)
+
     try:
-        assert probe.spin_until(lambda: pub.get_subscription_count() >= 1, timeout=60.0), rec.log()
-        probe.spin_for(0.5)                          # matched both ways before counting
-        sent = []                                    # (index, wall time of publish)
-        t_end = time.monotonic() + 4.0
-        i = 0
-        while time.monotonic() < t_end:
-            msg = Twist()
-            msg.linear.x = float(i)
-            pub.publish(msg)
-            sent.append((i, time.monotonic()))
-            i += 1
-            probe.spin_for(0.02)
+        assert probe.spin_until(lambda: pub.get_subscription_count() >= 1, timeout=DEADLINE_S), rec.log()
+        # Matched both ways (the recorder has received from this publisher) before counting: a
+        # warm-up message in a checkpoint proves it, where a sleep would only make it likely.
+        assert until(lambda: count() > 0, numbered=False), (sent, rec.log())
+        # Counted messages until a checkpoint holds some, then until a later one holds more:
+        # the bag is checkpointed while recording, not only at the end.
+        assert until(lambda: count() > sent["warm"], numbered=True), (sent, rec.log())
+        first = count()
+        assert until(lambda: count() > first, numbered=True), (first, sent, rec.log())
+        for _ in range(10):                          # more, which the kill may catch unflushed
+            send(numbered=True)
+        flushed = count()                            # on disk before the kill: must survive it
         assert rec.alive(), rec.log()
         rec.proc.send_signal(signal.SIGKILL)
-        kill_t = time.monotonic()
-        rec.proc.wait(timeout=10)
+        rec.proc.wait(timeout=DEADLINE_S)
     finally:
         rec.stop()
         probe.close()
     assert rec.proc.returncode == -signal.SIGKILL
     with AnyReader([bag]) as reader:                 # the embedded definitions, no typestore given
         got = [int(reader.deserialize(raw, c.msgtype).linear.x) for c, _, raw in reader.messages()]
-    assert got == list(range(len(got)))              # a prefix, in order, nothing corrupt
-    # One checkpoint per second: everything sent 1.5 s before the kill (the flush period plus
-    # delivery on a loaded machine) is on disk.
-    older = [k for k, t in sent if t < kill_t - 1.5]
-    assert older and len(got) > max(older)
+    assert len(got) >= flushed, (len(got), flushed)  # every checkpointed message survives the kill
+    warm = [k for k in got if k < 0]
+    assert got[:len(warm)] == warm and 0 < len(warm) <= sent["warm"]     # the warm-up first
+    counted = got[len(warm):]
+    assert counted == list(range(len(counted)))      # then a prefix, in order, nothing corrupt
+    assert 0 < len(counted) <= sent["n"]
 
 
 def test_recorder_writes_full_names_offered_qos_and_type_hashes(tmp_path):
     """In a robot namespace, as `ros2 bag record`: full names, each topic's publishers' offered QoS
     (a topic without messages too), the RIHS01 hash in every MCAP channel; and the offers make a
     `ros2 bag play`-style publisher of the latched path reach a late transient-local subscriber."""
-    import yaml
     from geometry_msgs.msg import TwistStamped
     from nav_msgs.msg import Path as PathMsg
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -89,15 +122,26 @@ def test_recorder_writes_full_names_offered_qos_and_type_hashes(tmp_path):
     rec = NodeProcess("recorder", domain, tmp_path, remaps={"__ns": ns},
                       params={"bag": str(bag), "topics": ["joy", "/vtr/loc_path", "platform/cmd_vel",
                                                           "/vtr/command"], "flush_period_s": 0.5})
+    sent = {"n": 0}
+
+    def send() -> None:
+        joy_pub.publish(Joy())
+        cmd_pub.publish(TwistStamped())
+        sent["n"] += 1
+        probe.spin_for(0.1)
+
+    def recorded() -> bool:
+        """A checkpoint holds 5 joys, a command, the latched path and the silent topic's offers."""
+        disk = on_disk(bag)
+        return (len(disk) == 4 and disk[f"{ns}/joy"][0] >= 5 and disk[f"{ns}/platform/cmd_vel"][0] >= 1
+                and disk["/vtr/loc_path"][0] == 1 and bool(disk["/vtr/command"][1]))
+
     try:
         assert probe.spin_until(lambda: cmd_pub.get_subscription_count() >= 1 and joy_pub.get_subscription_count() >= 1,
-                                timeout=60.0), rec.log()
-        probe.spin_for(1.0)
-        for _ in range(10):
-            joy_pub.publish(Joy())
-            cmd_pub.publish(TwistStamped())
-            probe.spin_for(0.1)
-        probe.spin_for(1.5)                          # flushes: the silent topic's offers from the graph
+                                timeout=DEADLINE_S), rec.log()
+        # Keep publishing until a checkpoint shows it all (the silent topic's offers come from
+        # the graph at a flush): what the recorder wrote decides, not how long the test waited.
+        assert probe.spin_until(lambda: bool(recorded() or send()), DEADLINE_S), (sent, on_disk(bag), rec.log())
     finally:
         code = rec.stop()
     assert code == 0, rec.log()
@@ -112,7 +156,7 @@ def test_recorder_writes_full_names_offered_qos_and_type_hashes(tmp_path):
     assert topics["/vtr/command"]["message_count"] == 0
     assert [(o["reliability"], o["durability"]) for o in offers["/vtr/command"]] == [("reliable", "volatile")]
     assert offers["/vtr/loc_path"][0]["deadline"] == {"sec": 9223372036, "nsec": 854775807}   # infinite
-    assert topics[f"{ns}/joy"]["message_count"] >= 5
+    assert 5 <= topics[f"{ns}/joy"]["message_count"] <= sent["n"]
     # MCAP channels: rosbag2's metadata keys, the type hash included
     reader = McapReader(next(bag.glob("*.mcap")))
     reader.open()
@@ -131,8 +175,7 @@ def test_recorder_writes_full_names_offered_qos_and_type_hashes(tmp_path):
     player = n.create_publisher(PathMsg, "/replayed_path", QoSProfile(
         depth=q.depth, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
     player.publish(read_messages(bag, ["/vtr/loc_path"])[0].raw)
-    probe.spin_for(0.3)
-    late = probe.listen(PathMsg, "/replayed_path", LATCHED_QOS)
+    late = probe.listen(PathMsg, "/replayed_path", LATCHED_QOS)     # created after the publish: late
     try:
         assert probe.spin_until(lambda: len(late) == 1, 20.0)
         assert late[0].header.frame_id == "world"
