@@ -24,6 +24,8 @@ schedule: cpu_long
 runs:
   - {name: ratatouille_s0,     preset: ratatouille,     data: expert100k, seed: 0}
   - {name: base_s0,            preset: base,            data: expert100k, seed: 0}
+  # the paper's third baseline: Base's recipe on the LiDAR's bird's-eye view (docs/scand.md)
+  - {name: scand_s0,           preset: scand,           data: expert100k, seed: 0}
   - {name: ratatouille_s1,     preset: ratatouille,     data: expert100k, seed: 1}
   - {name: base_s1,            preset: base,            data: expert100k, seed: 1}
   - {name: ratatouille_s2,     preset: ratatouille,     data: expert100k, seed: 2}

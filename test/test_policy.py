@@ -297,7 +297,7 @@ def test_checkpoint_keeps_its_provenance_and_saves_into_new_folders(tmp_path):
     path = save_policy(tmp_path / "a" / "b" / "p.pt", make("hybrid", 3), {"preset": "ratatouille", "step": 7})
     assert checkpoint_meta(path) == {"preset": "ratatouille", "step": 7}
     assert checkpoint_meta(save_policy(tmp_path / "q.pt", make("hybrid", 3))) == {}
-    assert sorted(p.name for p in (tmp_path / "a" / "b").iterdir()) == ["p.pt", "p.state.json"]
+    assert sorted(p.name for p in (tmp_path / "a" / "b").iterdir()) == ["p.onnx", "p.pt", "p.state.json"]
 
 
 def test_checkpoint_without_weights_names_every_missing_tensor_joined_by_semicolons(tmp_path):

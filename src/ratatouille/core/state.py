@@ -298,7 +298,8 @@ class StateBatch:
     """A batch of states as padded tensors (B = batch, N = max humans, at least 1).
 
     ``human_len == 0`` marks padded humans; :attr:`human_mask` is its boolean view.
-    Fields mirror :class:`PolicyState`.
+    Fields mirror :class:`PolicyState`. ``bev`` (B, 1, rows, columns), optional: the LiDAR's
+    bird's-eye view (:mod:`ratatouille.core.bev`) for policies that see the crowd that way.
     """
 
     path: torch.Tensor            # (B, P, 4) float32
@@ -308,6 +309,7 @@ class StateBatch:
     command_len: torch.Tensor     # (B,) int64
     humans: torch.Tensor          # (B, N, T, 2)
     human_len: torch.Tensor       # (B, N) int64
+    bev: torch.Tensor | None = None   # (B, 1, rows, columns) float32, or None
 
     @property
     def human_mask(self) -> torch.Tensor:
@@ -318,7 +320,8 @@ class StateBatch:
         return int(self.path.shape[0])
 
     def to(self, device: torch.device | str) -> "StateBatch":
-        return StateBatch(*(getattr(self, f).to(device) for f in _BATCH_FIELDS))
+        return StateBatch(*(getattr(self, f).to(device) for f in _BATCH_FIELDS),
+                          bev=None if self.bev is None else self.bev.to(device))
 
     def flipped(self, which: torch.Tensor | None = None) -> "StateBatch":
         """Mirror the states selected by boolean ``which`` (B,) (all when None)."""
@@ -336,7 +339,12 @@ class StateBatch:
         cmds[..., 1] *= sign[:, None]
         humans = self.humans.clone()
         humans[..., 1] *= sign[:, None, None]
-        return StateBatch(path, robot, self.robot_len, cmds, self.command_len, humans, self.human_len)
+        bev = self.bev
+        if bev is not None:
+            # y -> -y is the image mirrored left-right: the grid is symmetric about the x axis
+            mirror = (sign < 0).view(-1, 1, 1, 1)
+            bev = torch.where(mirror, bev.flip(-1), bev)
+        return StateBatch(path, robot, self.robot_len, cmds, self.command_len, humans, self.human_len, bev)
 
 
 _BATCH_FIELDS = ("path", "robot_history", "robot_len", "command_history", "command_len",

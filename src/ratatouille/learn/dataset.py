@@ -41,6 +41,7 @@ from typing import Sequence
 import numpy as np
 import torch
 
+from ratatouille.core.bev import BevConfig, bev_from_discs, newest_positions
 from ratatouille.core.state import PolicyState, StateBatch, StateConfig
 
 FORMAT = "ratatouille-demos"
@@ -223,6 +224,41 @@ class DemoDataset:
         is_val = torch.isin(self.episode, perm[:n_val])
         return (self.subset(torch.nonzero(~is_val).flatten()),
                 self.subset(torch.nonzero(is_val).flatten()))
+
+
+class BevImages:
+    """The bird's-eye view of every sample of a dataset, cast once from its stored humans.
+
+    Each sample's image is :func:`ratatouille.core.bev.bev_from_discs` of its humans' current
+    positions (the dataset stores every human in the robot frame, with no range cut), kept
+    bit-packed: 100k samples of 48 x 48 cells take 29 MB.
+
+    Parameters
+    ----------
+    data : DemoDataset
+    config : BevConfig
+    """
+
+    def __init__(self, data: DemoDataset, config: BevConfig):
+        self.shape = config.shape
+        offsets = data.human_offset.numpy()
+        humans, lengths = data.humans.numpy(), data.human_len.numpy()
+        packed = []
+        for i in range(len(data)):
+            a, b = offsets[i], offsets[i + 1]
+            image = bev_from_discs(newest_positions(humans[a:b], lengths[a:b]), config)
+            packed.append(np.packbits(image.astype(bool).ravel()))
+        cells = int(np.prod(self.shape))
+        self.packed = np.stack(packed) if packed else np.zeros((0, (cells + 7) // 8), np.uint8)
+
+    def __len__(self) -> int:
+        return len(self.packed)
+
+    def batch(self, index: torch.Tensor) -> torch.Tensor:
+        """The images (B, 1, rows, columns) float32 of the samples at ``index``."""
+        cells = int(np.prod(self.shape))
+        bits = np.unpackbits(self.packed[np.asarray(index)], axis=1, count=cells)
+        return torch.from_numpy(bits.astype(np.float32).reshape(-1, *self.shape))
 
 
 def merge_datasets(paths: Sequence[str | Path], out: str | Path) -> Path:

@@ -32,7 +32,7 @@ import torch.distributed as dist
 from torch import nn
 from tqdm import tqdm
 
-from .dataset import DemoDataset
+from .dataset import BevImages, DemoDataset
 from .perturbation import periodic_perturbation
 from ratatouille.policy import RatatouillePolicy
 from ratatouille.policy.checkpoint import build_from_payload, policy_payload, read_checkpoint, save_policy
@@ -52,8 +52,8 @@ class LossModule(nn.Module):
         self.policy = policy
 
     def forward(self, *tensors: torch.Tensor) -> torch.Tensor:
-        states = StateBatch(*tensors[:7])
-        return self.policy.loss(states, tensors[7], tensors[8])
+        *fields, target, mask = tensors          # StateBatch's fields in order (bev may be None)
+        return self.policy.loss(StateBatch(*fields), target, mask)
 
 
 @dataclass
@@ -126,8 +126,9 @@ def make_optimizer(cfg: TrainConfig, params) -> torch.optim.Optimizer:
 
 
 @torch.no_grad()
-def validation_loss(policy: RatatouillePolicy, data: DemoDataset, batch_size: int = 1024) -> float:
-    """Mean loss over ``data`` in eval mode, without augmentation."""
+def validation_loss(policy: RatatouillePolicy, data: DemoDataset, batch_size: int = 1024,
+                    bev: BevImages | None = None) -> float:
+    """Mean loss over ``data`` in eval mode, without augmentation (``bev``: its BEV images)."""
     was = policy.training
     policy.eval()
     total, n = 0.0, 0
@@ -135,6 +136,8 @@ def validation_loss(policy: RatatouillePolicy, data: DemoDataset, batch_size: in
     for start in range(0, len(data), batch_size):
         idx = torch.arange(start, min(start + batch_size, len(data)))
         states, target, mask = data.batch(idx, h)
+        if bev is not None:
+            states.bev = bev.batch(idx)
         total += float(policy.loss(states, target, mask)) * len(idx)
         n += len(idx)
     policy.train(was)
@@ -212,6 +215,13 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     if len(val_data) > cfg.val_max_samples:  # a fixed, evenly spread subset keeps evaluation cheap
         val_data = val_data.subset(torch.linspace(0, len(val_data) - 1, cfg.val_max_samples).long())
     h = cfg.policy.horizon
+    # A BEV policy's images are cast once from the stored humans (what the simulator gives it).
+    train_bev = val_bev = None
+    if cfg.policy.encoder == "bev":
+        t_bev = time.perf_counter()
+        train_bev, val_bev = BevImages(train_data, cfg.policy.bev), BevImages(val_data, cfg.policy.bev)
+        log.info("BEV images of %d samples cast in %.1f s", len(train_data) + len(val_data),
+                 time.perf_counter() - t_bev)
 
     torch.manual_seed(cfg.seed)
     policy = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(cfg.seed)).to(dinfo.device)
@@ -255,7 +265,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         tmp.replace(last)
 
     def evaluate() -> tuple[float, dict]:
-        val = validation_loss(policy, val_data)
+        val = validation_loss(policy, val_data, bev=val_bev)
         if cfg.best_metric == "closed_loop":
             if evaluator is None:
                 raise ValueError("best_metric closed_loop needs an evaluator")
@@ -276,6 +286,8 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         mine = slice(dinfo.rank * local_b, (dinfo.rank + 1) * local_b)
         idx, flips = idx[mine], flips[mine]
         states, target, mask = train_data.batch(idx, h)
+        if train_bev is not None:
+            states.bev = train_bev.batch(idx)
         if cfg.flip:
             states, target = flip_batch(states, target, flips)
         states, target, mask = states.to(dinfo.device), target.to(dinfo.device), mask.to(dinfo.device)

@@ -4,9 +4,13 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, fields
 
+from ratatouille.core.bev import BevConfig
 from ratatouille.core.state import StateConfig
 
 HEADS = ("hybrid", "continuous", "discrete")
+#: How the network sees the crowd: tracked people (Ratatouille, DR-MPC) or the LiDAR's
+#: bird's-eye view (the SCAND baseline, docs/scand.md).
+ENCODERS = ("tracked", "bev")
 
 
 @dataclass(frozen=True)
@@ -41,6 +45,13 @@ class PolicyConfig:
         Hybrid head: w_d, the weight of the bin-sequence negative log-likelihood.
     state : StateConfig
         Shape of the input state.
+    encoder : {"tracked", "bev"}
+        The human-avoidance input: the tracked people's histories (GRU + attention), or a small
+        CNN over the bird's-eye view of the LiDAR (``bev``).
+    bev : BevConfig
+        The bird's-eye view (``encoder: bev`` only).
+    bev_channels : int
+        Width of the BEV CNN's first layer (doubled in the next two).
     """
 
     head: str = "hybrid"
@@ -59,8 +70,15 @@ class PolicyConfig:
     discrete_omega_bins: int = 5
     discrete_weight: float = 1.0
     state: StateConfig = field(default_factory=StateConfig)
+    encoder: str = "tracked"
+    bev: BevConfig = field(default_factory=BevConfig)
+    bev_channels: int = 8
 
     def __post_init__(self) -> None:
+        if self.encoder not in ENCODERS:
+            raise ValueError(f"encoder must be one of {ENCODERS}, got {self.encoder!r}")
+        if self.bev_channels < 1:
+            raise ValueError(f"bev_channels must be >= 1, got {self.bev_channels}")
         if self.head not in HEADS:
             raise ValueError(f"head must be one of {HEADS}, got {self.head!r}")
         if not 1 <= self.horizon <= 8:
@@ -90,4 +108,6 @@ class PolicyConfig:
         d = dict(d)
         if isinstance(d.get("state"), dict):
             d["state"] = StateConfig(**d["state"])
+        if isinstance(d.get("bev"), dict):
+            d["bev"] = BevConfig(**d["bev"])
         return cls(**d)

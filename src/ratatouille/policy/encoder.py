@@ -14,6 +14,13 @@ Pipeline, for a :class:`~ratatouille.core.state.StateBatch`:
    Ratatouille, 128 in the ablation).
 5. Fusion of [human-avoidance, path, past commands] -> ``fusion_dim`` (64).
 
+With ``encoder: bev`` (the SCAND baseline, docs/scand.md) steps 1-3 are replaced: the
+human-avoidance embedding is a small CNN over the bird's-eye view of the LiDAR
+(:mod:`ratatouille.core.bev`), three stride-2 convolutions and a linear layer to
+``human_embed_dim``. The robot's own history is not part of it: the BEV is the whole
+human-avoidance state, as in SCAND. A batch without a ``bev`` gets one from its humans'
+current positions by the 2-D ray cast (what the simulator and the dataset give).
+
 Linear layers get orthogonal init with gain sqrt(2) and zero bias (DR-MPC); the
 GRU and attention projections get gain 1, since their sigmoid/tanh/softmax
 saturate sooner than a ReLU.
@@ -23,6 +30,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -46,6 +54,34 @@ def last_valid(seq: torch.Tensor, lengths: torch.Tensor) -> torch.Tensor:
     return seq.gather(1, idx).squeeze(1)
 
 
+def bev_batch(s: StateBatch, config) -> torch.Tensor:
+    """The batch's BEV (B, 1, rows, columns): its own, or one cast from its humans' positions."""
+    if s.bev is not None:
+        return s.bev
+    from ratatouille.core.bev import bev_from_discs, newest_positions
+
+    humans, lengths = s.humans.detach().cpu().numpy(), s.human_len.detach().cpu().numpy()
+    images = [bev_from_discs(newest_positions(humans[i], lengths[i]), config) for i in range(len(humans))]
+    return torch.from_numpy(np.stack(images)).to(s.path.device)
+
+
+class BevCNN(nn.Module):
+    """The BEV (B, 1, rows, columns) -> (B, ``out``): three stride-2 convolutions, then linear."""
+
+    def __init__(self, rows: int, columns: int, width: int, out: int):
+        super().__init__()
+        layers, c_in = [], 1
+        for c_out, k in ((width, 5), (2 * width, 3), (2 * width, 3)):
+            layers += [nn.Conv2d(c_in, c_out, k, stride=2, padding=k // 2), nn.ReLU()]
+            c_in = c_out
+            rows, columns = (rows + 1) // 2, (columns + 1) // 2
+        self.convs = nn.Sequential(*layers)
+        self.out = mlp([c_in * rows * columns, out])
+
+    def forward(self, bev: torch.Tensor) -> torch.Tensor:
+        return self.out(self.convs(bev).flatten(1))
+
+
 class StateEncoder(nn.Module):
     """Encodes a :class:`StateBatch` into a (B, ``fusion_dim``) embedding."""
 
@@ -53,14 +89,19 @@ class StateEncoder(nn.Module):
         super().__init__()
         h = config.gru_hidden
         t = config.state.history_steps
-        self.human_gru = nn.GRU(2, h, batch_first=True)
-        self.robot_gru = nn.GRU(2, h, batch_first=True)
-        self.human_mlp = mlp([h, h, h])
-        self.null_human = nn.Parameter(torch.zeros(1, 1, h))
-        self.self_attn = nn.MultiheadAttention(h, config.self_attn_heads, batch_first=True)
-        self.self_norm = nn.LayerNorm(h)
-        self.cross_attn = nn.MultiheadAttention(h, config.cross_attn_heads, batch_first=True)
-        self.human_avoidance = mlp([2 * h, config.human_embed_dim, config.human_embed_dim])
+        self.encoder = config.encoder
+        self.bev_config = config.bev
+        if config.encoder == "bev":
+            self.bev_cnn = BevCNN(config.bev.rows, config.bev.columns, config.bev_channels, config.human_embed_dim)
+        else:
+            self.human_gru = nn.GRU(2, h, batch_first=True)
+            self.robot_gru = nn.GRU(2, h, batch_first=True)
+            self.human_mlp = mlp([h, h, h])
+            self.null_human = nn.Parameter(torch.zeros(1, 1, h))
+            self.self_attn = nn.MultiheadAttention(h, config.self_attn_heads, batch_first=True)
+            self.self_norm = nn.LayerNorm(h)
+            self.cross_attn = nn.MultiheadAttention(h, config.cross_attn_heads, batch_first=True)
+            self.human_avoidance = mlp([2 * h, config.human_embed_dim, config.human_embed_dim])
         self.path_tracking = mlp([4 * config.state.path_nodes, 64, 64, config.path_embed_dim])
         self.fusion = mlp([config.human_embed_dim + config.path_embed_dim + 2 * t,
                            config.fusion_dim, config.fusion_dim])
@@ -75,6 +116,19 @@ class StateEncoder(nn.Module):
         data-dependent selection would hand the exported GRU an empty batch when no human
         is present.
         """
+        b = s.path.shape[0]
+        if self.encoder == "bev":
+            human_avoidance = self.bev_cnn(bev_batch(s, self.bev_config))
+        else:
+            human_avoidance = self._tracked_humans(s, skip_padded)
+        t = s.command_history.shape[1]
+        path = self.path_tracking(s.path.reshape(b, -1))
+        valid_cmd = torch.arange(t, device=s.path.device)[None, :] < s.command_len[:, None]
+        commands = (s.command_history * valid_cmd[..., None]).reshape(b, -1)
+        return self.fusion(torch.cat([human_avoidance, path, commands], dim=-1))
+
+    def _tracked_humans(self, s: StateBatch, skip_padded: bool) -> torch.Tensor:
+        """The human-avoidance embedding (B, ``human_embed_dim``) of tracked people."""
         b, n, t, _ = s.humans.shape
         robot_seq, _ = self.robot_gru(s.robot_history)
         robot = last_valid(robot_seq, s.robot_len)                       # (B, h)
@@ -95,12 +149,7 @@ class StateEncoder(nn.Module):
         tokens = self.self_norm(tokens + attended)
         crowd, _ = self.cross_attn(robot.unsqueeze(1), tokens, tokens, key_padding_mask=pad,
                                    need_weights=False)
-        human_avoidance = self.human_avoidance(torch.cat([robot, crowd.squeeze(1)], dim=-1))
-
-        path = self.path_tracking(s.path.reshape(b, -1))
-        valid_cmd = torch.arange(t, device=s.path.device)[None, :] < s.command_len[:, None]
-        commands = (s.command_history * valid_cmd[..., None]).reshape(b, -1)
-        return self.fusion(torch.cat([human_avoidance, path, commands], dim=-1))
+        return self.human_avoidance(torch.cat([robot, crowd.squeeze(1)], dim=-1))
 
 
 def init_weights(module: nn.Module, generator: torch.Generator | None = None) -> None:
@@ -120,6 +169,9 @@ def init_weights(module: nn.Module, generator: torch.Generator | None = None) ->
         elif isinstance(m, nn.MultiheadAttention):
             nn.init.orthogonal_(m.in_proj_weight, gain=1.0, generator=generator)
             nn.init.zeros_(m.in_proj_bias)
+        elif isinstance(m, nn.Conv2d):
+            nn.init.orthogonal_(m.weight, gain=gain, generator=generator)
+            nn.init.zeros_(m.bias)
         elif isinstance(m, nn.LayerNorm):
             nn.init.ones_(m.weight)
             nn.init.zeros_(m.bias)

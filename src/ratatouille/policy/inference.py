@@ -55,9 +55,25 @@ class PolicyInference(Protocol):
     name: str
     config: PolicyConfig
 
-    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
-        """``probs`` (K,) and ``modes`` (K, H, 2), float64, of one validated state."""
+    def infer(self, state: PolicyState, bev: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``probs`` (K,) and ``modes`` (K, H, 2), float64, of one validated state.
+
+        ``bev`` (1, rows, columns): a BEV policy's image of this instant (on the robot, from the
+        LiDAR); without it one is cast from the state's humans (:func:`state_bev`)."""
         ...
+
+
+def state_bev(state: PolicyState, config: PolicyConfig) -> np.ndarray:
+    """The BEV (1, rows, columns) a BEV policy is given for ``state`` in the simulator: the 2-D
+    ray cast of its humans' current positions (what training saw)."""
+    from ratatouille.core.bev import bev_from_discs, newest_positions
+
+    return bev_from_discs(newest_positions(state.humans, state.human_len), config.bev)
+
+
+def _inputs(config: PolicyConfig) -> tuple[str, ...]:
+    """The exported graph's inputs: the batch's fields, and the BEV for a BEV policy."""
+    return _BATCH_FIELDS + (("bev",) if config.encoder == "bev" else ())
 
 
 def onnx_path_for(checkpoint: str | Path) -> Path:
@@ -79,9 +95,13 @@ class TorchInference:
         self.policy = policy
         self.config = policy.config
 
-    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
+    def infer(self, state: PolicyState, bev: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        batch = collate_states([state])
+        if self.config.encoder == "bev":
+            batch.bev = torch.from_numpy(np.asarray(bev if bev is not None else state_bev(state, self.config),
+                                                    dtype=np.float32)[None])
         with torch.inference_mode():
-            out = self.policy(collate_states([state]))
+            out = self.policy(batch)
             return (out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64))
 
 
@@ -93,7 +113,7 @@ class _GraphPolicy(nn.Module):
         self.policy = policy
 
     def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        out = self.policy(StateBatch(*tensors), skip_padded=False)
+        out = self.policy(StateBatch(*tensors), skip_padded=False)     # bev last, when an input
         return out.logits, out.chunks
 
 
@@ -106,8 +126,11 @@ def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes
     example = collate_arrays([empty_state(policy.config.state)] * 2)
     example["humans"] = np.repeat(example["humans"], 3, axis=1)      # a crowd of 3, 2 states
     example["human_len"] = np.repeat(example["human_len"], 3, axis=1)
-    args = tuple(torch.from_numpy(example[f]) for f in _BATCH_FIELDS)
-    dynamic = {f: {0: "batch"} for f in _BATCH_FIELDS}
+    inputs = _inputs(policy.config)
+    if "bev" in inputs:
+        example["bev"] = np.zeros((2, *policy.config.bev.shape), dtype=np.float32)
+    args = tuple(torch.from_numpy(example[f]) for f in inputs)
+    dynamic = {f: {0: "batch"} for f in inputs}
     dynamic["humans"] = {0: "batch", 1: "humans"}
     dynamic["human_len"] = {0: "batch", 1: "humans"}
     dynamic.update({o: {0: "batch"} for o in OUTPUTS})
@@ -119,7 +142,7 @@ def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes
         # exporter emits a zero state sized from the input, which the tests check at several sizes.
         warnings.simplefilter("ignore")
         torch.onnx.export(_GraphPolicy(policy).eval(), args, buffer, dynamo=False, opset_version=OPSET,
-                          input_names=list(_BATCH_FIELDS), output_names=list(OUTPUTS),
+                          input_names=list(inputs), output_names=list(OUTPUTS),
                           dynamic_axes=dynamic)
     model = onnx.load_from_string(buffer.getvalue())
     entry = model.metadata_props.add()
@@ -172,14 +195,21 @@ class OnnxInference:
         except Exception as exc:  # noqa: BLE001 - ORT raises its own exception types
             raise CheckpointError(f"ONNX Runtime cannot load the exported policy: {exc}") from None
         self.checkpoint_sha256 = self.session.get_modelmeta().custom_metadata_map.get(SHA_KEY, "")
+        # The exporter drops inputs the network never reads (a BEV policy's human histories).
+        self.input_names = [i.name for i in self.session.get_inputs()]
 
     def run(self, arrays: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-        """``logits`` (B, K) and ``chunks`` (B, K, H, 2) of a batch from :func:`collate_arrays`."""
-        logits, chunks = self.session.run(list(OUTPUTS), {f: arrays[f] for f in _BATCH_FIELDS})
+        """``logits`` (B, K) and ``chunks`` (B, K, H, 2) of a batch from :func:`collate_arrays`
+        (with ``bev`` (B, 1, rows, columns) for a BEV policy)."""
+        logits, chunks = self.session.run(list(OUTPUTS), {f: arrays[f] for f in self.input_names})
         return logits, chunks
 
-    def infer(self, state: PolicyState) -> tuple[np.ndarray, np.ndarray]:
-        logits, chunks = self.run(collate_arrays([state]))
+    def infer(self, state: PolicyState, bev: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        arrays = collate_arrays([state])
+        if self.config.encoder == "bev":
+            arrays["bev"] = np.asarray(bev if bev is not None else state_bev(state, self.config),
+                                       dtype=np.float32)[None]
+        logits, chunks = self.run(arrays)
         return _softmax(logits[0].astype(np.float64)), chunks[0].astype(np.float64)
 
 

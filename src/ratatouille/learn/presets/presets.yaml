@@ -126,3 +126,11 @@ models:
   h3: {policy: {horizon: 3}}
   h4: {policy: {horizon: 4}}
   h5: {policy: {horizon: 5}}
+  scand:           # the paper's third baseline: naive BC (as base) on the LiDAR's bird's-eye view
+    # in place of tracked people (docs/scand.md); the same path-tracking input and continuous head.
+    policy: {head: continuous, horizon: 1, path_embed_dim: 128, encoder: bev}
+    flip: false
+    perturb: false
+    reset_to_best: false
+    optimizer: adam
+    weight_decay: 0.0
