@@ -41,8 +41,6 @@ class BevConfig:
     z_min, z_max : float
         Height band above the ground (m) whose returns count: above the ground returns, below the
         ceiling; a person's legs and torso lie in it.
-    sensor_height : float
-        The LiDAR's height above the ground (m): turns sensor-frame z into height.
     rays : int
         Rays of the 2-D cast (the sensor's columns: 1024 for an OS0-128 in 1024x10).
     body_radius : float
@@ -58,7 +56,6 @@ class BevConfig:
     resolution: float = 0.25
     z_min: float = 0.2
     z_max: float = 1.9
-    sensor_height: float = 0.55
     rays: int = 1024
     body_radius: float = 0.25
 
@@ -99,8 +96,9 @@ class BevConfig:
 
 
 def bev_from_points(points: np.ndarray, config: BevConfig = BevConfig()) -> np.ndarray:
-    """The occupancy image (1, rows, columns) of ``points`` (N, 3): robot frame, z up from the
-    ground; points outside the image or the height band are ignored, NaN rows too."""
+    """The occupancy image (1, rows, columns) of ``points`` (N, 3): robot frame (x forward,
+    y left), z the height above the ground; points outside the image or the height band are
+    ignored, NaN rows too."""
     points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     image = np.zeros(config.shape, dtype=np.float32)
     keep = np.all(np.isfinite(points), axis=1) & (points[:, 2] >= config.z_min) & (points[:, 2] <= config.z_max)

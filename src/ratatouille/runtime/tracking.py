@@ -29,7 +29,6 @@ backwards time jump resets the tracker (ids keep increasing, never reused).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,7 +36,7 @@ from filterpy.kalman import KalmanFilter
 from norfair import Detection, Tracker
 from norfair.filter import FilterFactory
 
-from ratatouille.core.geometry import robot_to_world
+from ratatouille.core.geometry import robot_to_world, rotation_rpy
 
 
 @dataclass(frozen=True)
@@ -140,15 +139,6 @@ class TrackerStep:
     dropped: list[str] = field(default_factory=list)   # one reason per dropped detection
     event: str = ""        # "", "skipped (too early)", "coasted N", "reset (...)"
     stamp: float | None = None   # the time the estimates are for (s); see the module docstring
-
-
-def rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Rotation matrix R = Rz(yaw) Ry(pitch) Rx(roll) (ROS fixed-axis convention)."""
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
 
 
 def sensor_to_world(points: np.ndarray, robot_pose: np.ndarray, sensor_xyz=(0.0, 0.0, 0.0),
