@@ -7,7 +7,17 @@ mutant, and the outcome is summarised in ``runs/mutation/report.md``: the score 
 (killed / (killed + survived); mutants mutmut could not judge are listed apart) and every
 surviving mutant by name, to read with ``mutmut show NAME`` in that module's directory.
 
+Equivalent mutants (a change that cannot alter any behaviour, e.g. ``dtype=None`` where NumPy
+infers the same float64) are listed in ``scripts/mutation_equivalents.yaml``, each with the
+mutated line and a one-line justification. A listed mutant counts as equivalent only while it
+survives *and* its mutated line is still the one written there (mutmut numbers mutants per
+function, so an edit renumbers them): any other entry is reported as stale. The report gives
+both scores: raw, killed / (killed + survived), and with the justified equivalents excluded,
+killed / (killed + survived - equivalent); and each module's score at its first recorded run.
+
     bash scripts/mutation.sh [--only mux,reward] [--children 2]
+    python scripts/mutation.py --report     # rewrite the report (e.g. after editing the equivalents)
+    python scripts/mutation.py --only mux --out /tmp/m    # a scratch run: runs/mutation is left alone
 
 Slow (minutes per module): not part of the default test run. docs/testing.md has the figures.
 """
@@ -15,6 +25,8 @@ Slow (minutes per module): not part of the default test run. docs/testing.md has
 from __future__ import annotations
 
 import argparse
+import ast
+import difflib
 import json
 import os
 import re
@@ -24,8 +36,11 @@ import sys
 import time
 from pathlib import Path
 
+import yaml
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "runs" / "mutation"
+EQUIVALENTS = ROOT / "scripts" / "mutation_equivalents.yaml"
 
 # name: (module to mutate, the tests that guard it)
 MODULES = {
@@ -72,17 +87,89 @@ def results(work: Path) -> dict[str, str]:
     return found
 
 
+def set_out(path: Path) -> None:
+    global OUT
+    OUT = path.resolve()
+    OUT.mkdir(parents=True, exist_ok=True)
+
+
+def mutated_line(work: Path, module: str, mutant: str) -> str | None:
+    """The line(s) ``mutant`` changes, as mutmut wrote them (stripped, joined by " / "); None if not found.
+
+    Read from the mutated copy of ``module`` under ``work/mutants``: the mutant's function
+    against the original (``..._mutmut_orig``), both renamed alike before the diff.
+    """
+    path = work / "mutants" / module
+    if not path.exists():
+        return None
+    src = path.read_text()
+    func = mutant.rsplit(".", 1)[-1]
+    orig = re.sub(r"__mutmut_\d+$", "__mutmut_orig", func)
+    defs = {n.name: ast.get_source_segment(src, n) for n in ast.walk(ast.parse(src))
+            if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef)) and n.name in (func, orig)}
+    if func not in defs or orig not in defs:
+        return None
+    a = defs[orig].replace(orig, "F").splitlines()
+    b = defs[func].replace(func, "F").splitlines()
+    plus = [ln[1:].strip() for ln in difflib.unified_diff(a, b, lineterm="", n=0)
+            if ln.startswith("+") and not ln.startswith("+++")]
+    return " / ".join(plus) if plus else None
+
+
+def load_equivalents() -> dict:
+    """module name -> {mutant: {"mutant": mutated line, "why": justification}} from the YAML file."""
+    if not EQUIVALENTS.exists():
+        return {}
+    data = yaml.safe_load(EQUIVALENTS.read_text()) or {}
+    for name, entries in data.items():
+        if name not in MODULES:
+            raise SystemExit(f"{EQUIVALENTS.name}: unknown module {name!r}; known: {', '.join(MODULES)}")
+        for m, e in (entries or {}).items():
+            if not isinstance(e, dict) or not e.get("why") or not e.get("mutant"):
+                raise SystemExit(f"{EQUIVALENTS.name}: {m} needs 'mutant' (the mutated line) and 'why'")
+    return {k: v or {} for k, v in data.items()}
+
+
+def judge_equivalents(name: str, entry: dict, listed: dict) -> tuple[dict, dict]:
+    """(accepted, stale): listed mutants that survived with the same mutated line, and the rest with why not."""
+    accepted, stale = {}, {}
+    lines = entry.get("mutated_lines", {})
+    statuses = entry.get("statuses", {})
+    for m, e in listed.items():
+        status = statuses.get(m)
+        if status is None:
+            stale[m] = "no such mutant in the last run"
+        elif status not in SURVIVED:
+            stale[m] = f"now {status}"
+        elif lines.get(m) != e["mutant"].strip():
+            stale[m] = f"mutated line is now `{lines.get(m)}`"
+        else:
+            accepted[m] = e["why"]
+    return accepted, stale
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="", help="comma-separated module names (default: all)")
     ap.add_argument("--children", type=int, default=2, help="mutants tested at once (one per core)")
+    ap.add_argument("--report", action="store_true", help="only rewrite the report from summary.json")
+    ap.add_argument("--out", type=Path, default=OUT,
+                    help=f"where the copies, summary.json and report.md go (default {OUT.relative_to(ROOT)}; "
+                         "another folder for a scratch run that leaves the recorded scores alone)")
     args = ap.parse_args(argv)
+    set_out(args.out)
+    summary = json.loads((OUT / "summary.json").read_text()) if (OUT / "summary.json").exists() else {}
+    if args.report:
+        write_report(summary)
+        return 0
     names = [n for n in args.only.split(",") if n] or list(MODULES)
     unknown = sorted(set(names) - set(MODULES))
     if unknown:
         raise SystemExit(f"unknown module(s) {unknown}; known: {', '.join(MODULES)}")
+    load_equivalents()   # a malformed file fails before the slow part
     env = {**os.environ, "OMP_NUM_THREADS": "1", "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
-    summary = json.loads((OUT / "summary.json").read_text()) if (OUT / "summary.json").exists() else {}
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip()
     for name in names:
         module, tests = MODULES[name]
         work = prepare(name, module, tests)
@@ -97,10 +184,16 @@ def main(argv=None) -> int:
         killed = sum(c for s, c in counts.items() if s in KILLED)
         survived = sorted(m for m, s in found.items() if s in SURVIVED)
         judged = killed + len(survived)
+        old = summary.get(name, {})
+        history = old.get("history") or ([{"score": old["score"], "commit": old.get("commit")}] if old else [])
+        score = killed / judged if judged else None
         summary[name] = {"module": module, "tests": tests, "mutants": len(found), "counts": counts,
-                         "score": killed / judged if judged else None, "survived": survived,
-                         "seconds": round(time.perf_counter() - t0, 1)}
-        score = summary[name]["score"]
+                         "score": score, "survived": survived,
+                         "no_tests": sorted(m for m, s in found.items() if s == "no tests"),
+                         "statuses": found,
+                         "mutated_lines": {m: mutated_line(work, module, m) for m in survived},
+                         "commit": commit, "seconds": round(time.perf_counter() - t0, 1),
+                         "history": history + [{"score": score, "commit": commit}]}
         print(f"[mutation] {name}: {killed}/{judged} killed ({'n/a' if score is None else f'{100 * score:.1f} %'}), "
               f"{len(found)} mutants, {summary[name]['seconds']} s", flush=True)
         (OUT / "summary.json").write_text(json.dumps(summary, indent=1))
@@ -108,21 +201,67 @@ def main(argv=None) -> int:
     return 0
 
 
+def _pct(x: float | None) -> str:
+    return "n/a" if x is None else f"{100 * x:.1f} %"
+
+
+def _backfill(name: str, s: dict) -> None:
+    """Statuses and mutated lines for an entry written before they were recorded (from its directory)."""
+    work = OUT / name
+    if "statuses" in s or not (work / "mutants").exists():
+        return
+    s["statuses"] = results(work)
+    s["mutated_lines"] = {m: mutated_line(work, s["module"], m) for m in s["survived"]}
+    s["no_tests"] = sorted(m for m, st in s["statuses"].items() if st == "no tests")
+
+
 def write_report(summary: dict) -> None:
+    equivalents = load_equivalents()
     lines = ["# Mutation report (`bash scripts/mutation.sh`)", "",
-             "| module | file | mutants | killed | survived | other | score |", "|---|---|---|---|---|---|---|"]
+             "Raw score: killed / (killed + survived). Adjusted: killed / (killed + survived - equivalent), the",
+             "equivalents being the survivors listed, with a justification, in `scripts/mutation_equivalents.yaml`.",
+             "'other' counts mutants mutmut could not judge (no test reaches them, timeouts); they are in neither.",
+             "'first' is the raw score of the module's first recorded run.", "",
+             "| module | file | mutants | killed | survived | equivalent | other | first | raw score | adjusted score |"
+             " commit |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    judged_eq = {}
     for name, s in summary.items():
+        _backfill(name, s)
+        accepted, stale = judge_equivalents(name, s, equivalents.get(name, {}))
+        judged_eq[name] = accepted, stale
         killed = sum(c for k, c in s["counts"].items() if k in KILLED)
         other = s["mutants"] - killed - len(s["survived"])
-        score = "n/a" if s["score"] is None else f"{100 * s['score']:.1f} %"
-        lines.append(f"| {name} | `{s['module']}` | {s['mutants']} | {killed} | {len(s['survived'])} | {other} | {score} |")
+        denom = killed + len(s["survived"]) - len(accepted)
+        adjusted = killed / denom if denom else None
+        s["adjusted_score"] = adjusted
+        first = (s.get("history") or [{"score": s["score"]}])[0]["score"]
+        lines.append(f"| {name} | `{s['module']}` | {s['mutants']} | {killed} | {len(s['survived'])} "
+                     f"| {len(accepted)} | {other} | {_pct(first)} | {_pct(s['score'])} | **{_pct(adjusted)}** "
+                     f"| {s.get('commit') or '?'} |")
     lines.append("")
     for name, s in summary.items():
-        lines += [f"## Surviving mutants: {name}", "", f"(read one: `cd runs/mutation/{name} && mutmut show NAME`)", ""]
-        lines += [f"- `{m}`" for m in s["survived"]] or ["(none)"]
+        accepted, stale = judged_eq[name]
+        rest = [m for m in s["survived"] if m not in accepted]
+        lines += [f"## {name}", "",
+                  f"(read one: `cd runs/mutation/{name} && ../../../.venv/bin/python -m mutmut show NAME`)",
+                  "", f"### Surviving mutants ({len(rest)})", ""]
+        lines += [f"- `{m}`" + (f": `{s['mutated_lines'][m]}`" if s.get("mutated_lines", {}).get(m) else "")
+                  for m in rest] or ["(none)"]
+        lines += ["", f"### Equivalent mutants ({len(accepted)})", ""]
+        lines += [f"- `{m}`: `{s['mutated_lines'][m]}` -- {why}" for m, why in accepted.items()] or ["(none)"]
+        if stale:
+            lines += ["", f"### Stale entries in {EQUIVALENTS.name} ({len(stale)}; not excluded)", ""]
+            lines += [f"- `{m}`: {why}" for m, why in stale.items()]
+        if s.get("no_tests"):
+            lines += ["", f"### Not reached by any test ({len(s['no_tests'])})", ""]
+            lines += [f"- `{m}`" for m in s["no_tests"]]
         lines.append("")
     (OUT / "report.md").write_text("\n".join(lines))
+    (OUT / "summary.json").write_text(json.dumps(summary, indent=1))
     print(f"[mutation] report: {OUT / 'report.md'}")
+    for name, s in summary.items():
+        print(f"[mutation] {name}: raw {_pct(s['score'])}, adjusted {_pct(s['adjusted_score'])}"
+              + (f", {len(judged_eq[name][1])} stale equivalent entries" if judged_eq[name][1] else ""))
 
 
 if __name__ == "__main__":

@@ -368,3 +368,4 @@ def test_interval_format_boundaries():
     assert fmt_interval({"mean": 1.23456, "low": 1.0, "high": 2.0}, "{:.2f}") == "1.23 [1.00, 2.00]"
     assert fmt_interval({"mean": float("inf")}) == "inf"
     assert fmt_interval({"mean": 0.05, "low": float("nan"), "high": 0.02}) == "0.0500 [nan, 0.0200]"
+    assert fmt_interval({"mean": 0.5, "low": float("nan"), "high": 0.7}) == "0.500 [nan, 0.700]"

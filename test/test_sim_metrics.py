@@ -178,8 +178,10 @@ def test_format_ci_table_by_hand():
         "g" + " " * 8 + " " * 5 + "0.500 [0.250, 0.750]" + "  0.0250 [0.0000, 0.0500]" + " " * 24 + "-"
         + " " * 8 + "30.0 [12.5, 47.5]" + " " * 24 + "-",
         "overall  " + " " * 20 + "1.000" + (" " * 24 + "-") * 4]
-    # A title longer than every name sets the name column.
-    assert format_ci_table({"g": rows["g"]}, "scenario").split("\n")[1].startswith("g" + " " * 9 + " " * 5 + "0.500")
+    # A title longer than every name sets the name column, and is written left-aligned in it.
+    table = format_ci_table({"g": rows["g"]}, "scenario").split("\n")
+    assert table[0].startswith("scenario  " + " " * 23 + "SR")
+    assert table[1].startswith("g" + " " * 9 + " " * 5 + "0.500")
 
 
 def test_ci_method_records_how_the_intervals_were_made():

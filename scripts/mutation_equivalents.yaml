@@ -1,0 +1,79 @@
+# Equivalent mutants: survivors of scripts/mutation.py that cannot change any behaviour.
+# module (a key of MODULES in scripts/mutation.py) -> mutant name -> the mutated line (as the report
+# prints it; an entry whose mutant no longer has that line, or no longer survives, is reported as
+# stale and not excluded) and why it is equivalent. Read a mutant's diff with
+#   cd runs/mutation/MODULE && ../../../.venv/bin/python -m mutmut show NAME
+# List a mutant here only when no input the code can receive makes it behave differently.
+metrics:
+  ratatouille.sim.metrics.x__arrays__mutmut_3:
+    mutant: ref = np.array([reference.get(r.key, np.nan) if reference else np.nan for r in results], dtype=None)
+    why: 'dtype=None: the list holds Python floats and NaN (expert returns are written with float()), from which NumPy infers float64 anyway; ints would give int64, made float exactly by the np.where with 0.0'
+  ratatouille.sim.metrics.x__arrays__mutmut_5:
+    mutant: ref = np.array([reference.get(r.key, np.nan) if reference else np.nan for r in results], )
+    why: 'dtype dropped: the list holds Python floats and NaN, from which NumPy infers float64 anyway; ints would give int64, made float exactly by the np.where with 0.0'
+  ratatouille.sim.metrics.x__arrays__mutmut_9:
+    mutant: ref = np.array([reference.get(r.key, None) if reference else np.nan for r in results], dtype=np.float64)
+    why: 'get(key, None) into a float64 array: NumPy converts None to NaN, the same missing marker as np.nan'
+  ratatouille.sim.metrics.x__arrays__mutmut_11:
+    mutant: ref = np.array([reference.get(r.key, ) if reference else np.nan for r in results], dtype=np.float64)
+    why: get(key) returns None for a missing key, which the float64 array stores as NaN, the same as np.nan
+  ratatouille.sim.metrics.x__arrays__mutmut_17:
+    mutant: 'return {"success": np.array([r.success for r in results], dtype=None),'
+    why: 'success as a bool array: its sums are the same integer counts and time * success the same products as with 0.0/1.0'
+  ratatouille.sim.metrics.x__arrays__mutmut_19:
+    mutant: 'return {"success": np.array([r.success for r in results], ),'
+    why: 'success as a bool array (dtype dropped): its sums are the same integer counts and time * success the same products'
+  ratatouille.sim.metrics.x__arrays__mutmut_23:
+    mutant: '"collision": np.array([r.outcome == "collision" for r in results], dtype=None),'
+    why: 'collision as a bool array: its sums are the same integer counts, so coll / dist and coll == 0 are unchanged'
+  ratatouille.sim.metrics.x__arrays__mutmut_25:
+    mutant: '"collision": np.array([r.outcome == "collision" for r in results], ),'
+    why: 'collision as a bool array (dtype dropped): its sums are the same integer counts, so coll / dist and coll == 0 are unchanged'
+  ratatouille.sim.metrics.x__arrays__mutmut_32:
+    mutant: '"distance": np.array([r.distance for r in results], dtype=None),'
+    why: 'dtype=None: distances are Python floats (float64 inferred) or ints, whose int64 sums are exact and divide to the same float'
+  ratatouille.sim.metrics.x__arrays__mutmut_34:
+    mutant: '"distance": np.array([r.distance for r in results], ),'
+    why: 'dtype dropped: distances are Python floats (float64 inferred) or ints, whose int64 sums are exact and divide to the same float'
+  ratatouille.sim.metrics.x__arrays__mutmut_38:
+    mutant: '"time": np.array([r.time for r in results], dtype=None),'
+    why: 'dtype=None: times are Python floats (float64 inferred) or ints; time * success is float64 either way'
+  ratatouille.sim.metrics.x__arrays__mutmut_40:
+    mutant: '"time": np.array([r.time for r in results], ),'
+    why: 'dtype dropped: times are Python floats (float64 inferred) or ints; time * success is float64 either way'
+  ratatouille.sim.metrics.x__arrays__mutmut_44:
+    mutant: '"reward": np.array([r.reward for r in results], dtype=None),'
+    why: 'dtype=None: rewards are Python floats (float64 inferred) or ints, whose int64 sums are exact and divide by n to the same float'
+  ratatouille.sim.metrics.x__arrays__mutmut_46:
+    mutant: '"reward": np.array([r.reward for r in results], ),'
+    why: 'dtype dropped: rewards are Python floats (float64 inferred) or ints, whose int64 sums are exact and divide by n to the same float'
+  ratatouille.sim.metrics.x__arrays__mutmut_49:
+    mutant: '"paired": paired.astype(None), "own_paired": np.where(paired, [r.reward for r in results], 0.0),'
+    why: 'astype(None) is astype(float64): NumPy''s default dtype'
+  ratatouille.sim.metrics.x__resample_indices__mutmut_9:
+    mutant: return np.random.default_rng(seed).integers(n, size=(resamples, n))
+    why: integers(n, size=...) draws from [0, n) like integers(0, n, size=...), and the same stream from the same generator (test_ratio_metrics_are_recomputed_on_each_resample draws with the two-argument form)
+  ratatouille.sim.metrics.x__resampled_metrics__mutmut_52:
+    mutant: nt = np.where(succ >= 0, (a["time"] * a["success"])[idx].sum(1) / succ, np.nan)
+    why: succ >= 0 adds only resamples with no success, where the numerator is also 0 so 0 / 0 gives NaN (warning suppressed), the same NaN as the else branch
+  ratatouille.sim.metrics.x__resampled_metrics__mutmut_63:
+    mutant: npair = a["paired"][idx].sum(None)
+    why: 'npair summed over everything: the npair > 0 test is implied by ref > 0 on each row (unpaired episodes add 0 to ref), so the result is unchanged'
+  ratatouille.sim.metrics.x__resampled_metrics__mutmut_84:
+    mutant: norm = np.where((npair >= 0) & (ref > 0), own / ref, np.nan)
+    why: npair >= 0 is always true, and npair > 0 is implied by ref > 0 on each row (unpaired episodes add 0 to ref), so the result is unchanged
+  ratatouille.sim.metrics.x_result_from_world__mutmut_47:
+    mutant: min_clearance=float(min(clear)) if clear else float("INF"),
+    why: 'float(''INF'') is float(''inf''): Python parses the name case-insensitively'
+  ratatouille.sim.metrics.x_results_from_records__mutmut_7:
+    mutant: 'if kw.get("min_clearance", None) is None:'
+    why: 'the default only decides whether a missing key is replaced: None makes it inf, which is the dataclass default the 0.0 default leaves it to'
+  ratatouille.sim.metrics.x_results_from_records__mutmut_9:
+    mutant: 'if kw.get("min_clearance", ) is None:'
+    why: 'the default only decides whether a missing key is replaced: None makes it inf, which is the dataclass default the 0.0 default leaves it to'
+  ratatouille.sim.metrics.x_results_from_records__mutmut_12:
+    mutant: 'if kw.get("min_clearance", 1.0) is None:'
+    why: 'the default only decides whether a missing key is replaced: 1.0, like 0.0, is not None, so a missing key keeps the dataclass default inf'
+  ratatouille.sim.metrics.x_results_from_records__mutmut_19:
+    mutant: kw["min_clearance"] = float("INF")
+    why: 'float(''INF'') is float(''inf''): Python parses the name case-insensitively'
