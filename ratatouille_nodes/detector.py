@@ -40,7 +40,7 @@ from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
 from ratatouille.core import topics
-from ratatouille.core.messages import stamp_nanoseconds
+from ratatouille.core.messages import image_array, stamp_nanoseconds
 
 from .common import LATCHED_QOS, SENSOR_QOS, ParameterError, declare_config, run_node
 
@@ -129,19 +129,6 @@ class DetectorParams:
             raise ValueError(f"pair_window must be > 0 s, got {self.pair_window}")
         if not self.error_period >= 0.0:
             raise ValueError(f"error_period must be >= 0 s, got {self.error_period}")
-
-
-def image_array(msg: Image, expect_hw: tuple[int, int]) -> np.ndarray:
-    """The uint16 (H, W) payload of a mono16 image; ValueError saying what is wrong."""
-    if msg.encoding != "mono16":
-        raise ValueError(f"encoding {msg.encoding!r}, expected 'mono16'")
-    h, w = int(msg.height), int(msg.width)
-    if (h, w) != tuple(expect_hw):
-        raise ValueError(f"size {h} x {w}, the metadata says {expect_hw[0]} x {expect_hw[1]}")
-    if int(msg.step) != 2 * w or len(msg.data) != 2 * w * h:
-        raise ValueError(f"step {msg.step} / {len(msg.data)} bytes do not fit {h} x {w} mono16")
-    a = np.frombuffer(bytes(msg.data), dtype=">u2" if msg.is_bigendian else "<u2").reshape(h, w)
-    return a.astype(np.uint16)
 
 
 class DetectorNode(Node):

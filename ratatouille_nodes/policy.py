@@ -17,6 +17,14 @@ mode, its probability rank, its predicted clearance, whether the shield interven
 of K x H row-major, the K probabilities, `selected` the executed mode or K when the shield stopped;
 what the markers node draws; `candidates_topic: ""` turns it off).
 
+A SCAND checkpoint (``encoder: bev``, docs/scand.md) sees the crowd as the LiDAR's bird's-eye
+view instead of the state's tracked people: the node then also subscribes to `/ouster/metadata`
+and `/ouster/range_image` and builds the view from the newest scan
+(:func:`ratatouille.perception.bev.bev_from_scan`; the sensor's mount `sensor_xyz`,
+`sensor_rpy` and the ground's height `ground_z` in `base_link`). A state with no scan within
+`scan_timeout` of its stamp gives a zero command, as a stale state does. The stack runs either
+kind of model by changing `checkpoint`.
+
 Threads: inference and the watchdog sit in separate callback groups of a two-thread executor
 (`callback_threads: 2`), so a state's inference never waits behind the watchdog's timer; one lock
 orders what they share (the plan, the last good stamp, the command publisher).
@@ -40,16 +48,18 @@ from geometry_msgs.msg import TwistStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from ratatouille_msgs.msg import ActionChunk, PolicyState as PolicyStateMsg, ShieldStatus
+from sensor_msgs.msg import Image
+from std_msgs.msg import String
 
 from ratatouille.core import topics
 from ratatouille.core.chunk_execution import MODES, ChunkExecutionConfig, ChunkExecutor
 from ratatouille.core.contract import SHIPPED_POLICY
-from ratatouille.core.messages import policy_state_from_msg, stamp_seconds
+from ratatouille.core.messages import image_array, policy_state_from_msg, stamp_seconds
 from ratatouille.core.shield import SafetyShield, ShieldConfig
 from ratatouille.core.state import empty_state
 from ratatouille.policy.inference import BACKENDS, load_inference
 
-from .common import RELIABLE_QOS, declare_config, node_now, run_node
+from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare_config, node_now, run_node
 
 
 @dataclass(frozen=True)
@@ -71,6 +81,13 @@ class PolicyNodeParams:
     chunk_topic: str = topics.POLICY_CHUNK
     shield_topic: str = topics.POLICY_SHIELD
     candidates_topic: str = topics.POLICY_CANDIDATES
+    # BEV (SCAND) checkpoints only: the LiDAR scan and where the sensor sits.
+    range_topic: str = topics.RANGE_IMAGE
+    metadata_topic: str = topics.OUSTER_METADATA
+    scan_timeout: float = 0.5           # s between a state's stamp and the newest scan's
+    sensor_xyz: tuple = (0.0, 0.0, 0.0)   # os_sensor in base_link (m), as the tracker's
+    sensor_rpy: tuple = (0.0, 0.0, 0.0)   # (rad)
+    ground_z: float = -0.55             # the ground's z in base_link (m): the simulated OS0-128's
 
     def __post_init__(self) -> None:
         if self.execution_mode not in MODES:
@@ -85,6 +102,10 @@ class PolicyNodeParams:
             raise ValueError(f"backend must be one of {BACKENDS}, got {self.backend!r}")
         if self.threads < 1:
             raise ValueError(f"threads must be >= 1, got {self.threads}")
+        if not self.scan_timeout > 0:
+            raise ValueError(f"scan_timeout must be > 0, got {self.scan_timeout}")
+        if len(self.sensor_xyz) != 3 or len(self.sensor_rpy) != 3:
+            raise ValueError("sensor_xyz and sensor_rpy need 3 values each")
         if self.callback_threads not in (1, 2):
             raise ValueError(f"callback_threads must be 1 or 2, got {self.callback_threads}")
 
@@ -136,6 +157,13 @@ class PolicyNode(Node):
                                  callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(1.0 / p.watchdog_rate_hz, self._on_watchdog,
                           callback_group=MutuallyExclusiveCallbackGroup())
+        self.projection = None
+        self.scan: tuple[float, np.ndarray] | None = None    # (stamp, BEV) of the newest scan
+        if self.policy is not None and self.policy.config.encoder == "bev":
+            scans = MutuallyExclusiveCallbackGroup()
+            self.create_subscription(String, p.metadata_topic, self._on_metadata, LATCHED_QOS, callback_group=scans)
+            self.create_subscription(Image, p.range_topic, self._on_scan, SENSOR_QOS, callback_group=scans)
+            self.get_logger().info(f"BEV policy: sees the crowd in {p.range_topic} (needs {p.metadata_topic})")
 
     # ------------------------------------------------------------------ helpers
     def _publish(self, v: float, omega: float) -> None:
@@ -158,6 +186,8 @@ class PolicyNode(Node):
         if kind == "timeout":
             log.warn(f"zero command: {why}", throttle_duration_sec=2.0)
         elif kind == "stale":
+            log.warn(f"zero command: {why}", throttle_duration_sec=2.0)
+        elif kind == "scan":
             log.warn(f"zero command: {why}", throttle_duration_sec=2.0)
         elif kind == "malformed":
             log.error(f"zero command: {why}", throttle_duration_sec=2.0)
@@ -185,8 +215,17 @@ class PolicyNode(Node):
             with self.lock:
                 self._stop("malformed", f"malformed state: {exc}")
             return
+        bev = None
+        if self.policy.config.encoder == "bev":
+            scan = self.scan
+            if scan is None or abs(stamp - scan[0]) > self.p.scan_timeout:
+                with self.lock:
+                    self._stop("scan", "no LiDAR scan" + ("" if scan is None else
+                               f" within {self.p.scan_timeout} s of the state ({stamp - scan[0]:+.2f} s)"))
+                return
+            bev = scan[1]
         # Inference runs outside the lock: the watchdog may check the clock meanwhile.
-        probs, modes = self.policy.infer(state)          # every candidate (K,), (K, H, 2)
+        probs, modes = self.policy.infer(state, bev)     # every candidate (K,), (K, H, 2)
         with self.lock:
             self._act(msg, stamp, state, probs, modes)
 
@@ -225,6 +264,32 @@ class PolicyNode(Node):
             # the executed mode; K (none of them) when the shield stopped the robot
             cand.selected = int(decision.mode) if decision.mode >= 0 else len(probs)
             self.candidates_pub.publish(cand)
+
+    def _on_metadata(self, msg: String) -> None:
+        from ratatouille.perception.ouster import MetadataError, OusterMetadata, Projection
+
+        try:
+            self.projection = Projection(OusterMetadata.from_json(msg.data))
+        except (MetadataError, TypeError, ValueError, OverflowError) as exc:
+            self.projection = self.scan = None
+            self.get_logger().error(f"bad sensor metadata on {self.p.metadata_topic}: {exc}; no BEV, zero commands",
+                                    throttle_duration_sec=2.0)
+
+    def _on_scan(self, msg: Image) -> None:
+        from ratatouille.perception.bev import bev_from_scan
+
+        if self.projection is None:
+            self.get_logger().warn(f"range image before any valid {self.p.metadata_topic}: dropped",
+                                   throttle_duration_sec=2.0)
+            return
+        try:
+            counts = image_array(msg, self.projection.origin.shape[:2])
+        except ValueError as exc:
+            self.get_logger().error(f"range image on {self.p.range_topic} rejected: {exc}", throttle_duration_sec=2.0)
+            return
+        bev = bev_from_scan(counts, self.projection, self.policy.config.bev, self.p.sensor_xyz,
+                            self.p.sensor_rpy, self.p.ground_z)
+        self.scan = (stamp_seconds(msg.header.stamp), bev)
 
     def _publish_shield(self, header, d) -> None:
         if d.intervened:

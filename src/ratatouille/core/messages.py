@@ -94,3 +94,17 @@ def policy_state_from_msg(msg) -> PolicyState:
         )
     except ValueError as exc:
         raise ValueError(f"PolicyState message with inconsistent sizes: {exc}") from exc
+
+
+def image_array(msg, expect_hw: tuple[int, int]) -> np.ndarray:
+    """The uint16 (H, W) payload of a mono16 ``sensor_msgs/Image`` (the Ouster images); ValueError
+    saying what is wrong."""
+    if msg.encoding != "mono16":
+        raise ValueError(f"encoding {msg.encoding!r}, expected 'mono16'")
+    h, w = int(msg.height), int(msg.width)
+    if (h, w) != tuple(expect_hw):
+        raise ValueError(f"size {h} x {w}, the metadata says {expect_hw[0]} x {expect_hw[1]}")
+    if int(msg.step) != 2 * w or len(msg.data) != 2 * w * h:
+        raise ValueError(f"step {msg.step} / {len(msg.data)} bytes do not fit {h} x {w} mono16")
+    a = np.frombuffer(bytes(msg.data), dtype=">u2" if msg.is_bigendian else "<u2").reshape(h, w)
+    return a.astype(np.uint16)
