@@ -18,6 +18,10 @@ same states, call by call in turn: ``onnxruntime_*`` (the node's default) and ``
 reference backend's ``infer``: collate, forward, probabilities). Goal (issue 16): ONNX Runtime
 p99 <= 1.2 ms at 30 humans.
 
+The SCAND baseline (``--scand-checkpoint``, default a fresh ``scand`` network; docs/scand.md) is
+timed the same way on one state with its BEV given (``scand_*``), beside what the policy node
+does per LiDAR scan for it: the BEV of a 128 x 1024 range image (``scand_bev_from_scan_*``).
+
     python bench/policy_latency.py [--quick] [--checkpoint models/x.pt]
 """
 
@@ -61,10 +65,41 @@ def time_in_turn(fns: dict, reps: int, warmup: int = 10) -> dict[str, list[float
     return out
 
 
+def scand_latency(checkpoint: str | None, reps: int, rng: np.random.Generator) -> dict:
+    """One SCAND state through each backend (its BEV given), and the BEV of one scan."""
+    from ratatouille.core.bev import bev_from_discs, newest_positions
+    from ratatouille.learn.presets import make_config
+    from ratatouille.perception.bev import bev_from_scan
+    from ratatouille.perception.ouster import Projection
+    from ratatouille.perception.synth_data import make_frames, make_renderer
+
+    scand = load_policy(checkpoint) if checkpoint else \
+        RatatouillePolicy(make_config("scand", "cpu").policy, torch.Generator().manual_seed(0)).eval()
+    backends = {"onnxruntime": OnnxInference(export_onnx(scand), scand.config), "torch": TorchInference(scand)}
+    state = make_state(rng, 15)
+    bev = bev_from_discs(newest_positions(state.humans, state.human_len), scand.config.bev)
+    timed = time_in_turn({k: (lambda b=b: b.infer(state, bev)) for k, b in backends.items()}, reps)
+    stats = {k: percentiles(v) for k, v in timed.items()}
+    renderer = make_renderer(1024)
+    frame = make_frames(9, 1, renderer)[0]
+    proj = Projection(renderer.meta)
+    scan = percentiles(time_calls(lambda: bev_from_scan(frame.range, proj, scand.config.bev,
+                                                        ground_z=renderer.ground_z), max(reps // 4, 20), 3))
+    o, t = stats["onnxruntime"], stats["torch"]
+    print(f"SCAND ({'checkpoint' if checkpoint else 'fresh'} scand network, BEV {scand.config.bev.rows} x "
+          f"{scand.config.bev.columns}): onnxruntime p50 {o['p50_ms']:.3f} ms p99 {o['p99_ms']:.3f} ms; "
+          f"torch p50 {t['p50_ms']:.3f} ms p99 {t['p99_ms']:.3f} ms; BEV of a 128 x 1024 scan "
+          f"p50 {scan['p50_ms']:.2f} ms p99 {scan['p99_ms']:.2f} ms")
+    return {"scand_onnxruntime_p50_ms": o["p50_ms"], "scand_onnxruntime_p99_ms": o["p99_ms"],
+            "scand_torch_p50_ms": t["p50_ms"], "scand_torch_p99_ms": t["p99_ms"],
+            "scand_bev_from_scan_p50_ms": scan["p50_ms"], "scand_bev_from_scan_p99_ms": scan["p99_ms"]}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions")
     parser.add_argument("--checkpoint", help="policy file (default: a fresh Ratatouille network)")
+    parser.add_argument("--scand-checkpoint", help="SCAND policy file (default: a fresh scand network)")
     args = parser.parse_args()
     torch.set_num_threads(1)
     policy = load_policy(args.checkpoint) if args.checkpoint else \
@@ -116,6 +151,7 @@ def main() -> None:
     base_per_s = 32 / float(np.median(base_batch))
     print(f"batch 256 (0-15 humans): {per_s:,.0f} states/s  (baseline {base_per_s:,.0f} states/s, "
           f"x{per_s / base_per_s:.1f})")
+    scand = scand_latency(args.scand_checkpoint, reps, rng)
     summary = {"bench": "policy_latency", "quick": args.quick, "threads": 1,
                "p50_ms_30_humans": single[30]["p50_ms"], "p99_ms_30_humans": single[30]["p99_ms"],
                "p99_ms": {str(n): v["p99_ms"] for n, v in single.items()},
@@ -136,7 +172,8 @@ def main() -> None:
                / backend_stats[30]["onnxruntime"]["p50_ms"],
                "onnxruntime_speedup_p99_30_humans": backend_stats[30]["torch"]["p99_ms"]
                / backend_stats[30]["onnxruntime"]["p99_ms"],
-               "goal_onnxruntime_p99_le_1_2ms": backend_stats[30]["onnxruntime"]["p99_ms"] <= 1.2}
+               "goal_onnxruntime_p99_le_1_2ms": backend_stats[30]["onnxruntime"]["p99_ms"] <= 1.2,
+               **scand}
     print(json.dumps(summary))
 
 
