@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
+from ratatouille.runtime.mux import EstopStream, JoyMapping, MuxConfig, MuxOutput, OverrideMux
 
 DEADMAN, TURBO = 4, 5
 
@@ -467,3 +467,201 @@ def test_each_limit_is_checked(kwargs):
         return
     with pytest.raises(ValueError, match="must be|need v_min"):
         MuxConfig(**kwargs)
+
+
+# ---------------------------------------------------------------- each status and text, each boundary
+def test_each_output_status_says_exactly_why():
+    mux = OverrideMux()
+    assert mux.output(0.0) == MuxOutput(0.0, 0.0, "none", False, False,
+                                        "no fresh source (joystick silent, autonomous silent): zero")
+    mux.autonomous(0.4, 0.1, now=0.0)
+    assert mux.output(0.0) == MuxOutput(0.4, 0.1, "autonomous", False, False, "autonomous (joystick silent)")
+    mux.autonomous(3.0, 0.1, now=0.1)
+    assert mux.output(0.1) == MuxOutput(1.0, 0.1, "autonomous", False, False,
+                                        "autonomous (joystick silent) (clamped)", True)
+    mux.joy(*joy_msg(lin=0.5, ang=0.2), now=0.1)
+    assert mux.output(0.1) == MuxOutput(0.25, 0.2, "joystick", True, False, "joystick: deadman held, expert overrides")
+    mux.joy(*joy_msg(lin=-0.5, ang=0.2), now=0.2)         # no reverse by default
+    assert mux.output(0.2) == MuxOutput(0.0, 0.2, "joystick", True, False,
+                                        "joystick: deadman held, expert overrides (clamped)", True)
+    mux.joy(*joy_msg(lin=0.5, deadman=False), now=0.3)
+    assert mux.output(0.3) == MuxOutput(1.0, 0.1, "autonomous", False, False, "autonomous: deadman released (clamped)",
+                                        True)
+    mux.autonomous(0.3, 0.0, now=0.3)
+    assert mux.output(0.3) == MuxOutput(0.3, 0.0, "autonomous", False, False, "autonomous: deadman released")
+    assert mux.output(0.9) == MuxOutput(0.0, 0.0, "none", False, False,
+                                        "no fresh source (joystick stale (0.60 s > 0.5 s), autonomous stale "
+                                        "(0.60 s > 0.5 s)): zero")
+    mux.joy(*joy_msg(lin=0.5, deadman=False), now=1.0)
+    assert mux.output(1.0) == MuxOutput(0.0, 0.0, "none", False, False,
+                                        "no fresh source (joystick deadman released, autonomous stale "
+                                        "(0.70 s > 0.5 s)): zero")
+    mux.estop(True, now=1.0)
+    assert mux.output(1.0) == MuxOutput(0.0, 0.0, "none", False, True, "e-stop locked: zero")
+    hb = OverrideMux(MuxConfig(estop_timeout=0.25))
+    assert hb.output(0.0) == MuxOutput(0.0, 0.0, "none", False, True, "e-stop heartbeat missing (> 0.25 s): zero")
+
+
+def test_clamped_flags_either_axis_and_only_when_clamped():
+    mux = OverrideMux()
+    for (v, w), want in (((0.5, 0.5), (0.5, 0.5, False)), ((1.5, 0.5), (1.0, 0.5, True)),
+                         ((0.5, -1.5), (0.5, -1.0, True)), ((1.0, -1.0), (1.0, -1.0, False))):
+        mux.autonomous(v, w, now=0.0)
+        out = mux.output(0.0)
+        assert (out.v, out.omega, out.clamped) == want, (v, w)
+
+
+def test_joystick_axes_are_clipped_to_full_deflection_before_scaling():
+    # Wide limits, so the mux's own clamp cannot hide a deflection beyond [-1, 1].
+    mux = OverrideMux(MuxConfig(v_min=-2.0, v_max=2.0, omega_max=3.0))
+    for lin, ang, want in ((2.0, 3.0, (0.5, 1.0)), (-2.0, -3.0, (-0.5, -1.0)), (0.4, -0.6, (0.2, -0.6))):
+        assert mux.joy(*joy_msg(lin=lin, ang=ang), now=0.0)
+        out = mux.output(0.0)
+        assert (out.v, out.omega) == pytest.approx(want) and out.clamped is False, (lin, ang)
+
+
+def test_unusable_time_gives_a_zero_that_keeps_the_lock_and_the_events():
+    mux = OverrideMux()
+    assert mux.joy(*joy_msg(lin=1.0), now=float("nan")) is False
+    assert mux.autonomous(0.5, 0.0, now=float("inf")) is False
+    out = mux.output(float("nan"))
+    assert out == MuxOutput(0.0, 0.0, "none", False, False, "no usable time: zero", False,
+                            ("ignored a non-finite time nan", "ignored a non-finite time inf",
+                             "ignored a non-finite time nan"))
+    mux.estop(True, now=1.0)
+    assert mux.output(float("nan")).estop is True
+    assert OverrideMux().output("soon").reason == "no usable time: zero"     # not a number at all
+    assert OverrideMux().output(None).reason == "no usable time: zero"
+
+
+def test_events_since_the_last_output_come_with_a_locked_output():
+    mux = OverrideMux()
+    mux.estop(True, now=0.0)
+    assert not mux.autonomous(float("nan"), 0.0, now=0.1)
+    out = mux.output(0.1)
+    assert out.estop and out.events == ("autonomous command dropped: non-finite (v=nan, omega=0.0)",)
+
+
+def test_non_numbers_are_dropped_not_raised():
+    mux = OverrideMux()
+    assert mux.autonomous(None, 0.0, now=1.0) is False
+    assert mux.last_event == "autonomous command dropped: non-finite (v=None, omega=0.0)"
+    assert mux.autonomous("fast", 0.0, now=1.0) is False
+    assert mux.output(1.0).active_source == "none"
+
+
+def test_joystick_drops_say_exactly_why():
+    mux = OverrideMux()
+    assert mux.last_event == "" and mux.last_joy_stamp_note == ""           # nothing happened yet
+    assert not mux.joy([1.0, float("nan")], [0, 0, 0, 0, 1], now=0.0)
+    assert mux.last_event == "joystick message dropped: non-finite axes (linear nan, angular 1.0)"
+    assert not mux.joy(["x"], [1], now=0.0)
+    assert mux.last_event.startswith("joystick message dropped: malformed axes/buttons (") and "'x'" in mux.last_event
+
+
+def test_joystick_stamp_notes_and_their_boundaries():
+    mux = OverrideMux()
+    for stamp in (None, 0.0, 10.0, 9.5, 11.0):           # unstamped; now; exactly 0.5 s old; exactly 1 s ahead
+        assert mux.joy(*joy_msg(lin=0.2), now=10.0, stamp=stamp)
+        assert mux.last_joy_stamp_note == "", stamp
+    assert mux.output(10.0).events == ()                 # nothing to report
+    assert mux.joy(*joy_msg(lin=0.2), now=10.0, stamp=1.0)            # a real (old) stamp, not "unstamped"
+    assert mux.last_joy_stamp_note == "joystick stamp 9.000 s old: its clock lags? (accepted: judged by receipt time)"
+    assert mux.joy(*joy_msg(lin=0.2), now=10.0, stamp=12.5)
+    assert mux.last_joy_stamp_note == "joystick stamp 2.500 s in the future (accepted: judged by receipt time)"
+    assert mux.joy(*joy_msg(lin=0.2), now=10.0, stamp=float("inf"))
+    assert mux.last_joy_stamp_note == "joystick stamp inf is not finite (accepted: judged by receipt time)"
+    assert mux.output(10.0).events == (
+        "joystick stamp 9.000 s old: its clock lags? (accepted: judged by receipt time)",
+        "joystick stamp 2.500 s in the future (accepted: judged by receipt time)",
+        "joystick stamp inf is not finite (accepted: judged by receipt time)")
+
+
+def test_a_repeated_stamp_within_the_window_is_accepted():
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=9.9)
+    assert mux.autonomous(0.4, 0.0, now=10.05, stamp=9.9)     # the same stamp again: not out of order
+    assert mux.output(10.05).v == 0.4
+
+
+def test_source_clock_reset_boundary_and_a_dropped_message_after_it():
+    # The remembered stamp exactly one timeout ahead of the clock is not (yet) a clock reset.
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=10.5)
+    assert not mux.autonomous(0.4, 0.0, now=10.0, stamp=10.25)
+    assert mux.last_event.startswith("autonomous message dropped: out of order")
+    # Beyond it the source's clock was reset: the old stamp is forgotten, even when the message
+    # that revealed it is then dropped (stale), so the next one is judged afresh.
+    mux = OverrideMux()
+    assert mux.autonomous(0.5, 0.0, now=10.0, stamp=10.9)
+    assert not mux.autonomous(0.4, 0.0, now=10.1, stamp=9.0)
+    assert mux.last_event.startswith("autonomous message dropped: stale on arrival")
+    assert mux.autonomous(0.3, 0.0, now=10.2, stamp=10.15)
+    assert mux.output(10.2).v == 0.3
+
+
+def test_backward_step_of_exactly_the_tolerance_is_rounding():
+    mux = OverrideMux()
+    mux.autonomous(0.5, 0.0, now=OverrideMux.TIME_TOLERANCE)
+    out = mux.output(0.0)                                 # 1e-3 s back: held, not a reset
+    assert out.active_source == "autonomous" and out.events == ()
+
+
+def test_heartbeat_restarts_at_a_time_reset_and_its_timeout_is_inclusive():
+    hb = OverrideMux(MuxConfig(estop_timeout=0.5))
+    hb.estop(False, now=1.0)
+    hb.autonomous(0.5, 0.0, now=1.0)
+    assert not hb.output(1.5).estop                       # exactly 0.5 s: still alive
+    assert hb.output(1.5001).estop
+    hb = OverrideMux(MuxConfig(estop_timeout=0.5))
+    hb.estop(False, now=100.0)
+    out = hb.output(2.0)                                  # sim time reset: the heartbeat's timeout restarts now
+    assert not out.estop and any("backwards" in e for e in out.events)
+    assert not hb.output(2.5).estop and hb.output(2.6).estop
+
+
+def test_a_release_is_an_event_and_old_commands_read_stale_once_stale():
+    mux = OverrideMux()
+    mux.autonomous(0.5, 0.0, now=0.0)
+    mux.estop(True, now=0.05)
+    mux.estop(False, now=0.1)
+    assert mux.last_event == "e-stop released: waiting for a new command from a source"
+    out = mux.output(0.1)
+    assert out.events == ("e-stop released: waiting for a new command from a source",)
+    assert out.reason == "no fresh source (joystick silent, autonomous: nothing new since the e-stop release): zero"
+    assert mux.output(0.6).reason == "no fresh source (joystick silent, autonomous stale (0.60 s > 0.5 s)): zero"
+
+
+def test_config_refusals_name_the_option_and_the_value():
+    with pytest.raises(ValueError, match=r"^mux option omega_max must be a finite number, got nan$"):
+        MuxConfig(omega_max=float("nan"))
+    with pytest.raises(ValueError, match=r"^mux option v_max must be a finite number, got '1'$"):
+        MuxConfig(v_max="1")
+    with pytest.raises(ValueError, match=r"^joystick scale_linear must be finite, got inf$"):
+        MuxConfig(joy=JoyMapping(scale_linear=float("inf")))
+    with pytest.raises(ValueError, match=r"^joystick scale_angular_turbo must be finite, got nan$"):
+        MuxConfig(joy=JoyMapping(scale_angular_turbo=float("nan")))
+    MuxConfig(joy=JoyMapping(enable_button=-1))          # a negative index is legal: no button
+    with pytest.raises(ValueError, match=r"^unknown mux option\(s\) \['joy'\]$"):
+        MuxConfig.from_flat({"joy": JoyMapping()})       # flat means flat: the mapping's keys, not a mapping
+
+
+def test_estop_stream_keys_sequences_and_counts():
+    s = EstopStream()
+    assert s.accept(True, 100)
+    assert not s.accept(True, 100, 0)                     # no sequence = sequence 0: the same message
+    assert s.accept(True, 100, 1)                         # the same stamp, another sequence: a new message
+    assert s.accept(False, 100, 2)                        # a release as new as the newest: applied
+    assert s.accept(True, 1, 1) and not s.accept(True, 1, 1)   # 1 ns is a timestamp (only <= 0 is none)
+    s = EstopStream()
+    assert s.accept(True, 500, 5)
+    assert not s.accept(False, 300, 3) and not s.accept(False, 400, 4)
+    assert s.stale_releases == 2 and s.duplicates == 0
+
+
+def test_estop_stream_remembers_the_last_256_messages_by_default():
+    s = EstopStream()
+    for i in range(1, 258):                               # 257 messages: the first is forgotten
+        assert s.accept(True, i, i)
+    assert s.accept(True, 1, 1)                           # (a lock: applied although old)
+    assert not s.accept(True, 257, 257)
