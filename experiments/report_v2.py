@@ -83,6 +83,42 @@ def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) ->
     return rows
 
 
+#: The paper's real-world table (Real-to-Real): SR, CPM and NT (s) of the three learned systems.
+PAPER_REAL_WORLD = {"base": (0.38, 0.06, 23.3), "ratatouille": (0.79, 0.01, 28.2), "scand": (0.25, 0.08, 37.5)}
+
+
+def scand_lines(results: dict, sets: list[str], seed: int = 0) -> list[str]:
+    """SCAND beside Base and Ratatouille of the same seed, and the ordering against the paper's."""
+    names = {"base": f"base_s{seed}", "ratatouille": f"ratatouille_s{seed}", "scand": f"scand_s{seed}"}
+    if any(n not in results for n in names.values()):
+        return ["SCAND (`scand_s0`) is not run yet."]
+    rows = ["| system | " + " | ".join(f"{s} SR | {s} CPM | {s} NT (s)" for s in sets) + " |",
+            "|---|" + "---|" * (3 * len(sets))]
+    for system, run in names.items():
+        cells = []
+        for s in sets:
+            e = results[run]["evals"][s]
+            ci = e["ci"]
+            cells += [f"{e['success_rate']:.3f} [{ci['success_rate']['low']:.3f}, {ci['success_rate']['high']:.3f}]",
+                      f"{e['collisions_per_meter']:.4f}", f"{e['navigation_time']:.1f}"]
+        rows.append(f"| {system} (`{run}`) | " + " | ".join(cells) + " |")
+    lines = rows + [""]
+    order_paper = sorted(PAPER_REAL_WORLD, key=lambda k: -PAPER_REAL_WORLD[k][0])
+    lines.append("Paper, real world (SR / CPM / NT): " + "; ".join(
+        f"{k} {v[0]:.2f} / {v[1]:.2f} / {v[2]:.1f} s" for k, v in PAPER_REAL_WORLD.items())
+        + f": SR order {' > '.join(order_paper)}, SCAND the slowest with the highest CPM.\n")
+    for s in sets:
+        sr = {k: results[n]["evals"][s]["success_rate"] for k, n in names.items()}
+        cpm = {k: results[n]["evals"][s]["collisions_per_meter"] for k, n in names.items()}
+        nt = {k: results[n]["evals"][s]["navigation_time"] for k, n in names.items()}
+        order = sorted(sr, key=lambda k: -sr[k])
+        facts = [f"SR order {' > '.join(order)} ({'the paper' + chr(39) + 's' if order == order_paper else 'not the paper' + chr(39) + 's'})",
+                 f"SCAND {'has' if max(cpm, key=cpm.get) == 'scand' else 'does not have'} the highest CPM",
+                 f"SCAND {'is' if max(nt, key=nt.get) == 'scand' else 'is not'} the slowest"]
+        lines.append(f"On `{s}`: " + "; ".join(facts) + ".")
+    return lines
+
+
 def goal_rows(result: dict) -> list[str]:
     rows = ["| set | metric | goal | shipped policy [95% CI] | met | by how much |", "|---|---|---|---|---|---|"]
     for s, key, bound, op in GOALS:
@@ -119,6 +155,12 @@ def section() -> str:
         "### Every run, on the test sets\n", "\n".join(run_rows(study, results, sets)), "",
         "### Base vs Ratatouille, paired on the same episodes\n",
         "\n".join(paired_rows(results, pairs, sets)), "",
+        "### SCAND: the bird's-eye-view baseline (docs/scand.md)\n",
+        "Seed 0 of each, the same data, schedule and test sets; SR with its 95 % interval.\n",
+        "\n".join(scand_lines(results, sets)), "",
+        "Paired on the same episodes:\n",
+        "\n".join(paired_rows(results, [("base_s0", "scand_s0"), ("scand_s0", "ratatouille_s0")], sets))
+        if all(n in results for n in ("base_s0", "scand_s0", "ratatouille_s0")) else "(when `scand_s0` has run)", "",
     ]
     ship = ROOT / "models" / "ratatouille_cpu.json"
     if ship.exists():
