@@ -77,3 +77,28 @@ metrics:
   ratatouille.sim.metrics.x_results_from_records__mutmut_19:
     mutant: kw["min_clearance"] = float("INF")
     why: 'float(''INF'') is float(''inf''): Python parses the name case-insensitively'
+mux:
+  ratatouille.runtime.mux.xǁEstopStreamǁaccept__mutmut_18:
+    mutant: self._seen[key] = ""
+    why: '_seen is used as an insertion-ordered set: only its keys are read (membership, the oldest key), never the values'
+  ratatouille.runtime.mux.xǁOverrideMuxǁ__init____mutmut_6:
+    mutant: self._joy = _Source("joystick", self.config.joy_timeout, engaged=None)
+    why: 'the joystick''s initial engaged flag is never read: output() reads it only while the joystick is fresh, which needs an accepted message, and joy() sets engaged on every acceptance'
+  ratatouille.runtime.mux.xǁOverrideMuxǁ__init____mutmut_9:
+    mutant: self._joy = _Source("joystick", self.config.joy_timeout, )
+    why: 'the joystick''s initial engaged flag (now the default True) is never read: output() reads it only while the joystick is fresh, which needs an accepted message, and joy() sets engaged on every acceptance'
+  ratatouille.runtime.mux.xǁOverrideMuxǁ__init____mutmut_12:
+    mutant: self._joy = _Source("joystick", self.config.joy_timeout, engaged=True)
+    why: 'the joystick''s initial engaged flag is never read: output() reads it only while the joystick is fresh, which needs an accepted message, and joy() sets engaged on every acceptance'
+  ratatouille.runtime.mux.xǁOverrideMuxǁ__init____mutmut_24:
+    mutant: 'self._seq = 1                  # counts inputs, to order them against e-stop releases'
+    why: the counter is only used as seq > release_seq, release_seq being 0 before any release (below every accepted seq from either start) and the counter's own value after one, so starting at 1 changes no comparison
+  ratatouille.runtime.mux.xǁOverrideMuxǁ_advance__mutmut_8:
+    mutant: 'if self._last_now is not None and now <= self._last_now:'
+    why: 'an equal time now enters the backward branch, where a 0 s step is within the tolerance and returns the last time, which equals now: the same result'
+  ratatouille.runtime.mux.xǁOverrideMuxǁautonomous__mutmut_27:
+    mutant: self._seq += 2
+    why: the input counter is only compared with itself (seq > the counter at the last release); any strictly increasing step orders inputs and releases the same
+  ratatouille.runtime.mux.xǁOverrideMuxǁjoy__mutmut_77:
+    mutant: self._seq += 2
+    why: the input counter is only compared with itself (seq > the counter at the last release); any strictly increasing step orders inputs and releases the same
