@@ -51,7 +51,7 @@ MODULES = {
     "extract": ("src/ratatouille/bags/extract.py", ["test/test_extract_rules.py", "test/test_bags.py"]),
     "checkpoint": ("src/ratatouille/policy/checkpoint.py", ["test/test_policy.py", "test/test_contract.py"]),
     "perturbation": ("src/ratatouille/learn/perturbation.py", ["test/test_train.py"]),
-    "train": ("src/ratatouille/learn/train.py", ["test/test_train.py"]),
+    "train": ("src/ratatouille/learn/train.py", ["test/test_train_loop.py", "test/test_train.py"]),
     "reward": ("src/ratatouille/sim/reward.py", ["test/test_sim_reward.py"]),
     "metrics": ("src/ratatouille/sim/metrics.py", ["test/test_sim_metrics.py", "test/test_sim_intervals.py"]),
 }

@@ -1,0 +1,403 @@
+"""The trainer's loop, step by step, on runs of a few steps (fast: no ONNX export, no plot).
+
+What test_train.py checks end to end (files, presets, DDP, bit-identical resume), here each rule of
+train.py against a hand computation: the batch sampler's draws, the optimiser, the validation loss,
+the CSV rows and events of every step, what "best" is and what each file holds, resuming after a
+crash between checkpoints, and each refusal. ``save_policy`` is called without its ONNX export and
+the curves are not plotted (both are tested where they live), so a run of six steps takes ~0.2 s.
+"""
+
+import csv
+import json
+import logging
+import shutil
+from functools import partial
+
+import pytest
+import torch
+
+import ratatouille.learn.train as train_mod
+from ratatouille.learn.config import TrainConfig
+from ratatouille.learn.dataset import BevImages, DemoDataset
+from ratatouille.learn.presets import make_config
+from ratatouille.learn.train import (EVAL_HEADER, TRAIN_HEADER, DistInfo, GlobalBatchSampler, LossModule,
+                                     _write_csv, make_optimizer, setup_distributed, train, validation_loss)
+from ratatouille.policy import RatatouillePolicy, load_policy
+from ratatouille.policy.checkpoint import read_checkpoint, save_policy
+from synthetic import write_random_dataset
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    # 4 episodes of 8 steps: validation takes 1 episode (round(0.1 * 4) = 0, at least 1).
+    return write_random_dataset(tmp_path_factory.mktemp("data") / "demo.npz", n_episodes=4, steps=8, seed=1)
+
+
+@pytest.fixture(autouse=True)
+def light_files(monkeypatch):
+    """Policy files without their ONNX export, and no plot (both tested where they live)."""
+    monkeypatch.setattr(train_mod, "save_policy", partial(save_policy, onnx=False))
+    monkeypatch.setattr("ratatouille.learn.curves.plot_training_curves", lambda run_dir: None)
+
+
+def cfg_of(**kw):
+    return make_config("ratatouille", "smoke", **{"batch_size": 8, "steps": 6, **kw})
+
+
+def rows_of(path):
+    with path.open() as f:
+        return list(csv.reader(f))
+
+
+def split(dataset, cfg):
+    return DemoDataset.load(dataset).split_by_episode(cfg.val_fraction, cfg.seed)
+
+
+def policy_with(cfg, state_dict):
+    p = RatatouillePolicy(cfg.policy)
+    p.load_state_dict(state_dict)
+    return p
+
+
+# ---------------------------------------------------------------- the pieces
+def test_dist_info_and_a_single_process_set_up(monkeypatch):
+    assert DistInfo().main and DistInfo(rank=0, world=2).main and not DistInfo(rank=1, world=2).main
+    for world in (None, "1", "0"):
+        if world is None:
+            monkeypatch.delenv("WORLD_SIZE", raising=False)
+        else:
+            monkeypatch.setenv("WORLD_SIZE", world)
+        d = setup_distributed()              # no process group: nothing to join
+        assert (d.rank, d.world, d.device) == (0, 1, torch.device("cpu")), world
+
+
+def test_global_batch_sampler_draws_epochs_from_its_generator():
+    """Batches are slices of one seeded permutation per epoch (a batch may span two); the flips
+    are drawn after the indices, from the same generator."""
+    s = GlobalBatchSampler(10, 4, seed=3)
+    g = torch.Generator().manual_seed(3)
+    p1 = torch.randperm(10, generator=g)
+    want = []
+    for take in (p1[0:4], p1[4:8]):
+        want.append((take, torch.rand(4, generator=g) < 0.5))
+    p2 = torch.randperm(10, generator=g)
+    want.append((torch.cat([p1[8:10], p2[0:2]]), torch.rand(4, generator=g) < 0.5))
+    for k, (idx, flips) in enumerate(want):
+        got_idx, got_flips = s.next()
+        assert torch.equal(got_idx, idx) and torch.equal(got_flips, flips), k
+    assert sorted(want[0][0].tolist() + want[1][0].tolist() + want[2][0][:2].tolist()) == list(range(10))
+
+
+def test_a_batch_larger_than_the_data_spans_several_epochs():
+    s = GlobalBatchSampler(3, 7, seed=0)
+    idx, flips = s.next()
+    assert idx.shape == (7,) and flips.shape == (7,) and flips.dtype == torch.bool
+    assert sorted(idx[:3].tolist()) == sorted(idx[3:6].tolist()) == [0, 1, 2]     # two whole epochs, then one
+    assert s.pos == 1
+
+
+def test_batch_sampler_state_round_trip():
+    a = GlobalBatchSampler(10, 4, seed=3)
+    a.next()
+    a.next()
+    state = a.state_dict()
+    b = GlobalBatchSampler(10, 4, seed=99)
+    b.load_state_dict(state)
+    state["perm"][:] = 0                       # the loaded state is a copy
+    for _ in range(4):                         # across the epoch boundary
+        (ia, fa), (ib, fb) = a.next(), b.next()
+        assert torch.equal(ia, ib) and torch.equal(fa, fb)
+    assert b.state_dict()["pos"] == a.pos and isinstance(b.pos, int)
+
+
+def test_make_optimizer_per_config():
+    params = [torch.nn.Parameter(torch.zeros(3))]
+    opt = make_optimizer(cfg_of(lr=2e-3, weight_decay=0.1), params)
+    assert type(opt) is torch.optim.AdamW
+    g = opt.param_groups[0]
+    assert (g["lr"], g["weight_decay"], g["fused"]) == (2e-3, 0.1, True)
+    opt = make_optimizer(cfg_of(optimizer="adam", lr=3e-3, weight_decay=0.2, fused_optimizer=False), params)
+    assert type(opt) is torch.optim.Adam
+    g = opt.param_groups[0]
+    assert (g["lr"], g["weight_decay"], g["fused"]) == (3e-3, 0.2, None)
+
+
+def test_validation_loss_is_the_sample_weighted_mean_and_keeps_the_mode(dataset):
+    cfg = cfg_of()
+    data = DemoDataset.load(dataset)
+    policy = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(0))
+    h = cfg.policy.horizon
+    with torch.no_grad():
+        whole = float(policy.loss(*data.batch(torch.arange(len(data)), h)))
+        chunks = [torch.arange(s, min(s + 12, len(data))) for s in range(0, len(data), 12)]   # 12, 12, 8
+        weighted = sum(float(policy.loss(*data.batch(i, h))) * len(i) for i in chunks) / len(data)
+    policy.train()
+    assert validation_loss(policy, data) == pytest.approx(whole, rel=1e-6)
+    assert policy.training
+    policy.eval()
+    assert validation_loss(policy, data, batch_size=12) == pytest.approx(weighted, rel=1e-6)
+    assert not policy.training
+    assert validation_loss(policy, data.subset(torch.arange(0))) == 0.0        # no samples: 0, not an error
+
+
+def test_validation_loss_feeds_a_bev_policy_its_images(dataset):
+    cfg = make_config("scand", "smoke")
+    data = DemoDataset.load(dataset)
+    bev = BevImages(data, cfg.policy.bev)
+    policy = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(0))
+    states, target, mask = data.batch(torch.arange(len(data)), cfg.policy.horizon)
+    states.bev = bev.batch(torch.arange(len(data)))
+    with torch.no_grad():
+        want = float(policy.loss(states, target, mask))
+    assert validation_loss(policy, data, bev=bev) == pytest.approx(want, rel=1e-6)
+
+
+def test_loss_module_is_the_policy_loss(dataset):
+    cfg = cfg_of()
+    data = DemoDataset.load(dataset)
+    policy = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(0))
+    states, target, mask = data.batch(torch.arange(8), cfg.policy.horizon)
+    with torch.no_grad():
+        got = LossModule(policy)(*(getattr(states, f) for f in states.__dataclass_fields__), target, mask)
+        assert float(got) == float(policy.loss(states, target, mask))
+
+
+def test_write_csv_appends_under_one_header_and_truncates_for_a_resume(tmp_path):
+    p = tmp_path / "x.csv"
+    _write_csv(p, ["step", "v"], [], keep_upto=0)                 # a fresh run: the header only
+    assert rows_of(p) == [["step", "v"]]
+    _write_csv(p, ["step", "v"], [[1, "a"], [2, "b"]])
+    _write_csv(p, ["step", "v"], [[3, "c"]])
+    assert rows_of(p) == [["step", "v"], ["1", "a"], ["2", "b"], ["3", "c"]]
+    _write_csv(p, ["step", "v"], [], keep_upto=2)                 # resumed at step 2: later rows go
+    assert rows_of(p) == [["step", "v"], ["1", "a"], ["2", "b"]]
+    _write_csv(p, ["step", "v"], [[3, "d"]], keep_upto=2)
+    assert rows_of(p) == [["step", "v"], ["1", "a"], ["2", "b"], ["3", "d"]]
+    q = tmp_path / "y.csv"
+    _write_csv(q, ["step"], [[5]])
+    assert rows_of(q) == [["step"], ["5"]]
+
+
+# ---------------------------------------------------------------- a run, row by row
+def expected_events(scores, steps, period=1, margin=0.0, after=0, reset=True, perturb=True, alpha="0.3"):
+    """The eval.csv events and best column of a run whose evaluations score ``scores``, by hand."""
+    best, best_step, events, bests = float("-inf"), 0, [], []
+    for step, score in enumerate(scores, start=1):
+        ev = ""
+        if step >= after and score > best + margin:
+            best, best_step, ev = score, step, "best"
+        if perturb and step % period == 0 and step < steps:
+            note = f", reset to step {best_step}" if reset and best_step > 0 else (", no best yet" if reset else "")
+            ev += f" perturb({alpha}{note})"
+        events.append(ev.strip())
+        bests.append(best)
+    return events, bests, best, best_step
+
+
+def test_a_validation_loss_run_row_by_row(dataset, tmp_path):
+    cfg = cfg_of(log_every=4)
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    assert json.loads((tmp_path / "config.json").read_text()) == cfg.to_dict()
+    assert TrainConfig.from_dict(json.loads((tmp_path / "config.json").read_text())) == cfg
+
+    ev = rows_of(tmp_path / "eval.csv")
+    assert ev[0] == EVAL_HEADER and [r[0] for r in ev[1:]] == ["1", "2", "3", "4", "5", "6"]
+    val = [float(r[1]) for r in ev[1:]]
+    scores = [float(r[2]) for r in ev[1:]]
+    assert scores == [-v for v in val]                            # "best" = the lowest validation loss
+    events, bests, best, best_step = expected_events(scores, steps=6)
+    assert [r[4] for r in ev[1:]] == events
+    assert [float(r[3]) for r in ev[1:]] == bests
+
+    tr = rows_of(tmp_path / "train.csv")
+    assert tr[0] == TRAIN_HEADER and [r[0] for r in tr[1:]] == ["4", "6"]       # every log_every, and the last
+    for r in tr[1:]:
+        loss, data_ms, step_ms = float(r[1]), float(r[2]), float(r[3])
+        assert loss > 0 and 0 <= data_ms <= step_ms
+    assert float(tr[1][4]) <= float(tr[2][4])
+
+    assert summary["elapsed_s"] > 0
+    assert {k: v for k, v in summary.items() if k != "elapsed_s"} == {
+        "preset": "ratatouille", "schedule": "smoke", "steps": 6, "best_score": best, "best_step": best_step,
+        "finished": True}
+    assert json.loads((tmp_path / "summary.json").read_text()) == summary
+
+    # The last evaluation is of the final weights, on the held-out episode.
+    last = read_checkpoint(tmp_path / "last.pt")
+    _, val_data = split(dataset, cfg)
+    assert len(val_data) == 8
+    assert val[-1] == pytest.approx(validation_loss(policy_with(cfg, last["state_dict"]), val_data), rel=1e-5)
+    assert (last["step"], last["best_step"], last["best_score"]) == (6, best_step, best)
+    assert last["train_config"] == cfg.to_json()
+    # policy.pt holds the best weights, and says where they came from.
+    final = read_checkpoint(tmp_path / "policy.pt")
+    for k, v in final["state_dict"].items():
+        assert torch.equal(v, last["best_state_dict"][k]), k
+    assert json.loads(final["meta"]) == {"preset": "ratatouille", "step": 6, "best_score": best,
+                                         "best_step": best_step, "train_config": json.loads(cfg.to_json())}
+    best_meta = json.loads(read_checkpoint(tmp_path / "best.pt")["meta"])
+    assert best_meta == {"preset": "ratatouille", "step": best_step, "val_loss": val[best_step - 1]}
+    assert load_policy(tmp_path / "best.pt").config == cfg.policy
+
+
+def test_flips_are_the_samplers_and_only_when_configured(dataset, tmp_path, monkeypatch):
+    seen = []
+    real = train_mod.flip_batch
+    monkeypatch.setattr(train_mod, "flip_batch", lambda s, t, which: (seen.append(which.clone()), real(s, t, which))[1])
+    cfg = cfg_of(steps=3, perturb=False)
+    train(cfg, dataset, tmp_path / "on", progress=False)
+    train_data, _ = split(dataset, cfg)
+    replay = GlobalBatchSampler(len(train_data), cfg.batch_size, cfg.seed + 1)
+    assert len(seen) == 3
+    for which in seen:
+        assert torch.equal(which, replay.next()[1])
+    seen.clear()
+    train(cfg_of(steps=3, perturb=False, flip=False), dataset, tmp_path / "off", progress=False)
+    assert seen == []
+
+
+def scored_run(dataset, tmp_path, scores, **kw):
+    """A closed-loop run whose evaluator returns ``scores`` in turn (and a second metric)."""
+    it = iter(scores)
+    cfg = cfg_of(steps=len(scores), best_metric="closed_loop", val_scenarios="validation", **kw)
+    summary = train(cfg, dataset, tmp_path, progress=False,
+                    evaluator=lambda policy: {"score": next(it), "success_rate": 0.5})
+    return cfg, summary, rows_of(tmp_path / "eval.csv")[1:]
+
+
+@pytest.mark.parametrize("kw", [
+    {},                                                      # every step a perturbation, reset to the best
+    {"perturb_period": 2, "eval_every": 1, "best_margin": 0.05},
+    {"perturb_period": 2, "eval_every": 1, "best_after": 3},
+    {"perturb_period": 2, "eval_every": 1, "reset_to_best": False},
+    {"perturb": False},
+])
+def test_closed_loop_best_and_perturbation_events_by_hand(dataset, tmp_path, kw):
+    scores = [0.10, 0.13, 0.30, 0.31, 0.2, 0.5]
+    cfg, summary, rows = scored_run(dataset, tmp_path, scores, **kw)
+    events, bests, best, best_step = expected_events(
+        scores, steps=6, period=cfg.perturb_period, margin=cfg.best_margin, after=cfg.best_after,
+        reset=cfg.reset_to_best, perturb=cfg.perturb)
+    assert [float(r[2]) for r in rows] == scores
+    assert [r[4] for r in rows] == events
+    assert [float(r[3]) for r in rows] == bests
+    assert (summary["best_score"], summary["best_step"]) == (best, best_step)
+    meta = json.loads(read_checkpoint(tmp_path / "best.pt")["meta"])
+    assert meta["step"] == best_step and meta["score"] == best and meta["success_rate"] == 0.5
+    assert meta["val_loss"] == pytest.approx(float(rows[best_step - 1][1]))
+
+
+def test_the_perturbation_weight_decays_after_its_start(dataset, tmp_path):
+    _, _, rows = scored_run(dataset, tmp_path, [0.1] * 5, perturb_decay_start=2, perturb_period=1,
+                            perturb_decay=0.5)
+    # alpha = 0.3 * 0.5 ** max(0, (step - 2) // 1) at steps 1..4 (none at the last step)
+    assert [r[4] for r in rows] == ["best perturb(0.3, reset to step 1)", "perturb(0.3, reset to step 1)",
+                                    "perturb(0.15, reset to step 1)", "perturb(0.075, reset to step 1)", ""]
+
+
+def test_the_best_kept_is_the_network_best_pt_holds(dataset, tmp_path):
+    # Score 0.9 at step 1, then worse: the best stays step 1's network through the resets.
+    scored_run(dataset, tmp_path, [0.9, 0.1, 0.1], perturb_alpha=0.0)
+    last = read_checkpoint(tmp_path / "last.pt")
+    assert last["best_step"] == 1
+    best = read_checkpoint(tmp_path / "best.pt")["state_dict"]
+    for k, v in last["best_state_dict"].items():
+        assert torch.equal(v, best[k]), k
+
+
+# ---------------------------------------------------------------- stopping, resuming, refusing
+def test_a_paused_run_writes_its_checkpoint_and_no_final_files(dataset, tmp_path):
+    cfg = cfg_of(checkpoint_every=2)
+    summary = train(cfg, dataset, tmp_path, progress=False, stop_at_step=3)
+    assert summary["steps"] == 3 and summary["finished"] is False
+    assert read_checkpoint(tmp_path / "last.pt")["step"] == 3           # the pause is a checkpoint too
+    assert not (tmp_path / "policy.pt").exists() and not (tmp_path / "summary.json").exists()
+    assert [r[0] for r in rows_of(tmp_path / "eval.csv")[1:]] == ["1", "2", "3"]
+    summary = train(cfg, dataset, tmp_path, progress=False, stop_at_step=100)   # past the end: the end
+    assert summary["steps"] == 6 and summary["finished"] is True and (tmp_path / "policy.pt").exists()
+
+
+def test_resume_after_a_crash_between_checkpoints_matches_a_straight_run(dataset, tmp_path):
+    cfg = cfg_of(checkpoint_every=2)
+    train(cfg, dataset, tmp_path / "straight", progress=False)
+    run = tmp_path / "crashed"
+    train(cfg, dataset, run, progress=False, stop_at_step=4)
+    shutil.copy(run / "last.pt", tmp_path / "at4.pt")
+    train(cfg, dataset, run, progress=False, stop_at_step=5)          # rows of step 5 written ...
+    shutil.copy(tmp_path / "at4.pt", run / "last.pt")                 # ... then a crash loses its checkpoint
+    summary = train(cfg, dataset, run, progress=False)
+    assert summary["finished"] and summary["steps"] == 6
+    for name in ("eval.csv", "train.csv"):
+        got, want = rows_of(run / name), rows_of(tmp_path / "straight" / name)
+        assert [r[0] for r in got] == [r[0] for r in want], name      # step 5's rows once, not twice
+    ev_got, ev_want = rows_of(run / "eval.csv"), rows_of(tmp_path / "straight" / "eval.csv")
+    assert ev_got == ev_want
+    a, b = (read_checkpoint(tmp_path / d / "last.pt") for d in ("straight", "crashed"))
+    for k in a["state_dict"]:
+        assert torch.equal(a["state_dict"][k], b["state_dict"][k]), k
+    assert (a["best_step"], a["best_score"]) == (b["best_step"], b["best_score"])
+
+
+def test_resume_false_starts_over(dataset, tmp_path):
+    cfg = cfg_of(steps=3)
+    train(cfg, dataset, tmp_path, progress=False)
+    first = rows_of(tmp_path / "eval.csv")
+    train(cfg, dataset, tmp_path, progress=False, resume=False)
+    assert rows_of(tmp_path / "eval.csv") == first                     # the same three steps, not six rows
+
+
+def test_a_finished_run_resumed_does_nothing_more(dataset, tmp_path):
+    cfg = cfg_of(steps=3)
+    train(cfg, dataset, tmp_path, progress=False)
+    first = rows_of(tmp_path / "eval.csv")
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    assert summary["steps"] == 3 and rows_of(tmp_path / "eval.csv") == first
+
+
+def test_refusals(dataset, tmp_path, monkeypatch):
+    with pytest.raises(ValueError, match="^best_metric closed_loop needs an evaluator$"):
+        train(cfg_of(best_metric="closed_loop", val_scenarios="validation"), dataset, tmp_path / "a", progress=False)
+    train(cfg_of(steps=2), dataset, tmp_path / "b", progress=False)
+    with pytest.raises(ValueError, match=r"last.pt: was written by a different training config; use a new --out"):
+        train(cfg_of(steps=3), dataset, tmp_path / "b", progress=False)
+    monkeypatch.setattr(train_mod, "setup_distributed", lambda: DistInfo(rank=0, world=3))
+    with pytest.raises(ValueError, match="^batch_size 8 is not divisible by 3 ranks$"):
+        train(cfg_of(), dataset, tmp_path / "c", progress=False)
+
+
+def test_no_validation_episodes_validates_on_the_training_samples(dataset, tmp_path, caplog):
+    cfg = cfg_of(steps=2, val_fraction=0.0)
+    with caplog.at_level(logging.WARNING, logger="ratatouille.learn.train"):
+        train(cfg, dataset, tmp_path, progress=False)
+    assert "no validation episodes; validation loss is computed on training samples" in caplog.text
+    val = float(rows_of(tmp_path / "eval.csv")[-1][1])
+    last = read_checkpoint(tmp_path / "last.pt")
+    assert val == pytest.approx(validation_loss(policy_with(cfg, last["state_dict"]), DemoDataset.load(dataset)),
+                                rel=1e-5)
+
+
+def test_validation_uses_an_evenly_spread_subset_at_most_val_max_samples(dataset, tmp_path):
+    cfg = cfg_of(steps=2, val_max_samples=5)
+    train(cfg, dataset, tmp_path, progress=False)
+    _, val_data = split(dataset, cfg)                                   # 8 samples: linspace(0, 7, 5) -> 0 1 3 5 7
+    val = float(rows_of(tmp_path / "eval.csv")[-1][1])
+    last = read_checkpoint(tmp_path / "last.pt")
+    want = validation_loss(policy_with(cfg, last["state_dict"]), val_data.subset(torch.tensor([0, 1, 3, 5, 7])))
+    assert val == pytest.approx(want, rel=1e-5)
+    full = validation_loss(policy_with(cfg, last["state_dict"]), val_data)
+    assert val != pytest.approx(full, rel=1e-5)                         # not vacuous: the subset differs
+    train(cfg_of(steps=2, val_max_samples=8), dataset, tmp_path / "all", progress=False)
+    last = read_checkpoint(tmp_path / "all" / "last.pt")
+    assert float(rows_of(tmp_path / "all" / "eval.csv")[-1][1]) == pytest.approx(
+        validation_loss(policy_with(cfg, last["state_dict"]), val_data), rel=1e-5)
+
+
+def test_a_failing_plot_never_loses_a_finished_run(dataset, tmp_path, monkeypatch, caplog):
+    def broken(run_dir):
+        raise RuntimeError("no display")
+
+    monkeypatch.setattr("ratatouille.learn.curves.plot_training_curves", broken)
+    with caplog.at_level(logging.WARNING, logger="ratatouille.learn.train"):
+        summary = train(cfg_of(steps=2), dataset, tmp_path, progress=False)
+    assert "could not plot the training curves: no display" in caplog.text
+    assert json.loads((tmp_path / "summary.json").read_text()) == summary and (tmp_path / "policy.pt").exists()
