@@ -248,8 +248,8 @@ def test_state_node_never_publishes_a_non_finite_state(setups):
 def test_state_node_predicts_each_track_to_its_tick(setups):
     """Tracks estimated 0.15 s before they are sent, with their velocities: every state holds the
     walker where it is at the state's stamp (the robot stands at the origin, so the robot frame is
-    the world frame), each history sample at its own tick; a track with a NaN velocity is used as
-    estimated and logged, and the node lives."""
+    the world frame), the older history samples where they were observed; a track with a NaN
+    velocity is used as estimated and logged, and the node lives."""
     proc, probe = setups["procs"]["state"], setups["probes"]["state"]
     n = probe.node
     path_pub = n.create_publisher(PathMsg, "/vtr/loc_path", LATCHED_QOS)
@@ -306,10 +306,16 @@ def test_state_node_predicts_each_track_to_its_tick(setups):
         np.testing.assert_allclose(st.humans[walk, n_w - 1], walker(s), atol=1e-4)
         np.testing.assert_allclose(st.humans[other, : st.human_len[other]], [[5.0, -2.0]] * int(st.human_len[other]),
                                    atol=1e-5)
-        # The earlier samples: the walker at the earlier states' stamps (consecutive ticks).
+        # The earlier samples stay where they were observed: on the walker's line, at the stamp of
+        # a tracks message sent before that earlier tick (estimated 0.15 s before it was sent, so
+        # 0.15 s or more behind the tick), never moved to the tick.
         stamps = [g[0] for g in got[max(0, k - n_w + 1): k + 1]]
         if len(stamps) == n_w and np.all(np.diff(stamps) < 0.3):
-            np.testing.assert_allclose(st.humans[walk, :n_w], [walker(t) for t in stamps], atol=1e-4)
+            for j, tick in enumerate(stamps[:-1]):
+                x, y = st.humans[walk, j]
+                seen_at = t0 + (x - 3.0) / v[0]                 # when the walker was there
+                np.testing.assert_allclose(y, walker(seen_at)[1], atol=1e-4)
+                assert 0.149 <= tick - seen_at <= 0.45, (tick - seen_at, j, k)
             full += 1
     assert full >= 5
     assert "have a non-finite velocity: not predicted" in proc.log()

@@ -298,9 +298,10 @@ def _predicting(cfg=None):
     return asm
 
 
-def test_prediction_puts_every_history_sample_at_its_tick():
-    """Tracks estimated 0.03-0.24 s before each tick (a LiDAR period plus the pipeline) are
-    moved to the tick: each sample of the history is the person at that tick, 0.25 s apart."""
+def test_prediction_moves_only_the_newest_position_to_its_tick():
+    """Tracks estimated 0.03-0.24 s before each tick (a LiDAR period plus the pipeline): the
+    newest position is moved to the tick; the older samples of the history stay where they were
+    observed (the estimate each earlier tick sampled), one per tick."""
     asm = _predicting()
     ages = [0.03, 0.24, 0.11, 0.18, 0.07, 0.2, 0.15, 0.05, 0.22, 0.1, 0.13, 0.19]
     for k, age in enumerate(ages):
@@ -312,11 +313,11 @@ def test_prediction_puts_every_history_sample_at_its_tick():
         assert got.tracks_age == pytest.approx(age) and got.prediction_s == pytest.approx(age)
         assert got.unpredicted == []
         hist = got.inputs.human_tracks[5]
-        ticks = 10.0 + DT * np.arange(max(0, k - 9), k + 1)
-        np.testing.assert_allclose(hist, np.array([_walker(t) for t in ticks]), rtol=0, atol=1e-12)
-        np.testing.assert_allclose(np.diff(hist, axis=0), np.tile(WALKER_V * DT, (len(hist) - 1, 1)), atol=1e-12)
-    # ... and the state is build_state on those tick positions (robot frame at the tick).
-    want, _ = build_state(got.inputs.robot_poses, [np.array([_walker(t) for t in ticks])], straight_path(20.0),
+        first = max(0, k - 9)
+        observed = [_walker(10.0 + j * DT - ages[j]) for j in range(first, k)]
+        np.testing.assert_allclose(hist, np.array(observed + [_walker(tick)]).reshape(-1, 2), rtol=0, atol=1e-12)
+    # ... and the state is build_state on those positions (robot frame at the tick).
+    want, _ = build_state(got.inputs.robot_poses, [np.array(observed + [_walker(tick)])], straight_path(20.0),
                           got.inputs.commands, AssemblerConfig().state, s_hint=got.inputs.s_hint)
     np.testing.assert_array_equal(got.state.humans, want.humans)
 

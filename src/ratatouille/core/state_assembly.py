@@ -21,8 +21,9 @@ Sampling rules (where the issue is silent):
   plus the pipeline's latency before the tick; with ``predict_tracks_to_tick`` (default) each
   track is moved from that stamp to the tick with its own velocity, the tracker's
   constant-velocity motion model (:func:`predict_tracks`), so a state at time t holds the humans
-  at t, as the simulator's states the policy was trained on do. Every sample of a history is so
-  taken at its tick: the spacing stays ``dt``. The extrapolation is at most
+  at t, as the simulator's states the policy was trained on do. Only the newest position is
+  moved: the older samples of a history stay where they were observed, one per tick, so the
+  spacing stays ``dt``. The extrapolation is at most
   ``max_prediction_s`` (0.5 s, the default ``tracks_timeout``: any track fresh enough to be used
   is moved all the way, and a longer ``tracks_timeout`` does not extrapolate further than that);
   a track without a velocity, or with a non-finite one, keeps its estimated position (its id is
@@ -261,12 +262,13 @@ class StateAssembler:
         elif now - self._latest_tracks[0] > c.tracks_timeout:
             tracks_reason = (f"tracks are stale ({now - self._latest_tracks[0]:.2f} s old > "
                              f"{c.tracks_timeout} s)")
-        current, unpredicted, horizon, tracks_age = {}, [], 0.0, None
+        current, at_tick, unpredicted, horizon, tracks_age = {}, {}, [], 0.0, None
         if not tracks_reason:
             stamp, current, velocities = self._latest_tracks
+            at_tick = current
             tracks_age = now - stamp
             if c.predict_tracks_to_tick:
-                current, unpredicted, horizon = predict_tracks(current, velocities, stamp, now,
+                at_tick, unpredicted, horizon = predict_tracks(current, velocities, stamp, now,
                                                                c.max_prediction_s)
                 if velocities is None or not current:
                     horizon = 0.0
@@ -274,6 +276,7 @@ class StateAssembler:
         for tid in list(self._tracks):
             if tid not in current:
                 del self._tracks[tid]          # a track missing at a tick ends
+        # The history keeps each tick's positions as observed; only the newest is moved to the tick.
         for tid, xy in current.items():
             self._tracks.setdefault(tid, deque(maxlen=c.state.history_steps)).append(xy.copy())
         if tracks_reason and c.require_tracks:
@@ -282,9 +285,14 @@ class StateAssembler:
         if self._path is None:
             return Assembly(None, "no taught path received yet", **extra)
 
+        human_tracks = {}
+        for tid, h in sorted(self._tracks.items()):
+            track = np.array(h)
+            track[-1] = at_tick.get(tid, track[-1])
+            human_tracks[tid] = track
         inputs = SampledInputs(
             robot_poses=np.array(self._poses),
-            human_tracks={tid: np.array(h) for tid, h in sorted(self._tracks.items())},
+            human_tracks=human_tracks,
             commands=np.array(self._commands).reshape(-1, 2),
             s_hint=self._s,
         )
