@@ -1,11 +1,15 @@
 """The state builder against hand-computed geometry, flips, and batching."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
 
 from ratatouille.core.paths import PathPolyline, circle_path, straight_path
-from ratatouille.core.state import StateConfig, build_state, collate_states, flip_action, flip_state
+from ratatouille.core.state import (COMMAND_LIMIT, POSITION_LIMIT, WORLD_LIMIT, StateBatch, StateConfig, build_state,
+                                    check_state_range, collate_arrays, collate_states, empty_state, flip_action,
+                                    flip_state)
 from synthetic import random_state
 
 
@@ -100,3 +104,254 @@ def test_collate_pads_and_batch_flip_matches_flip_state():
         assert torch.equal(getattr(flipped, f), getattr(expect, f)), f
     zero = collate_states([random_state(rng, 0)])
     assert zero.humans.shape[1] == 1 and not zero.human_mask.any()
+
+
+# ---------------------------------------------------------------- each refusal, each field, by hand
+T, P = 10, 25      # the default config's history steps and path nodes
+
+
+def a_state(n_humans=2):
+    """A valid state: robot at the origin facing +x on the x axis, humans ahead of it."""
+    tracks = [np.array([[2.0 + i, 1.0], [2.0 + i, 1.5]]) for i in range(n_humans)]
+    state, _ = build_state(np.array([[-0.2, 0.0, 0.0], [0.0, 0.0, 0.0]]), tracks, straight_path(),
+                           np.array([[0.3, 0.1]]))
+    return state
+
+
+def with_(state, **kw):
+    return dataclasses.replace(state, **kw)
+
+
+def test_state_config_refusals_and_boundaries():
+    StateConfig(path_nodes_behind=0, path_nodes_ahead=1, history_steps=1)      # the smallest legal state
+    for kw, msg in ((dict(path_nodes_behind=-1), "need path_nodes_behind >= 0 and path_nodes_ahead >= 1"),
+                    (dict(path_nodes_ahead=0), "need path_nodes_behind >= 0 and path_nodes_ahead >= 1"),
+                    (dict(path_spacing=0.0), "path_spacing and dt must be positive"),
+                    (dict(dt=0.0), "path_spacing and dt must be positive"),
+                    (dict(history_steps=0), "history_steps must be >= 1")):
+        with pytest.raises(ValueError, match=f"^{msg}$"):
+            StateConfig(**kw)
+    c = StateConfig(path_nodes_behind=3, path_nodes_ahead=7)
+    assert c.path_nodes == 10
+    assert c.to_dict() == {"path_nodes_behind": 3, "path_nodes_ahead": 7, "path_spacing": 0.2,
+                           "history_steps": 10, "dt": 0.25}
+
+
+def test_validate_names_the_first_wrong_field():
+    cfg = StateConfig()
+    s = a_state()
+    s.validate(cfg)
+    f32 = np.float32
+    cases = [
+        (dict(path=np.zeros((P - 1, 4), f32)), rf"^state.path has shape \({P - 1}, 4\), expected \({P}, 4\)$"),
+        (dict(path=np.zeros((P - 1, 4), f32), robot_history=np.zeros((3, 2), f32)), r"^state.path has shape"),
+        (dict(robot_history=np.zeros((T, 3), f32)),
+         rf"^state.robot_history has shape \({T}, 3\), expected \({T}, 2\)$"),
+        (dict(command_history=np.zeros((T + 1, 2), f32)),
+         rf"^state.command_history has shape \({T + 1}, 2\), expected \({T}, 2\)$"),
+        (dict(humans=np.zeros((T, 2), f32)), rf"^state.humans has shape \({T}, 2\), expected \(N, {T}, 2\)$"),
+        (dict(humans=np.zeros((2, T - 1, 2), f32)),
+         rf"^state.humans has shape \(2, {T - 1}, 2\), expected \(N, {T}, 2\)$"),
+        (dict(humans=np.zeros((2, T, 3), f32)), r"^state.humans has shape \(2, 10, 3\)"),
+        (dict(human_len=np.array([1, 2, 3])), "^state.human_len must have one entry per human$"),
+        (dict(robot_len=0), r"^state.robot_len must be in \[1, T\] and command_len in \[0, T\]$"),
+        (dict(robot_len=T + 1), r"^state.robot_len must be in \[1, T\]"),
+        (dict(command_len=-1), r"^state.robot_len must be in \[1, T\] and command_len in \[0, T\]$"),
+        (dict(command_len=T + 1), r"^state.robot_len must be in \[1, T\]"),
+        (dict(human_len=np.array([-1, 2])), r"^state.human_len entries must be in \[0, T\]$"),
+        (dict(human_len=np.array([2, T + 1])), r"^state.human_len entries must be in \[0, T\]$"),
+    ]
+    for name in ("path", "robot_history", "command_history", "humans"):
+        for bad in (np.nan, np.inf):
+            arr = getattr(s, name).copy()
+            arr.reshape(-1)[-1] = bad
+            cases.append((dict([(name, arr)]), f"^state.{name} contains NaN or inf$"))
+    for kw, msg in cases:
+        with pytest.raises(ValueError, match=msg):
+            with_(s, **kw).validate(cfg)
+    for kw in (dict(robot_len=1), dict(robot_len=T), dict(command_len=0), dict(command_len=T),
+               dict(human_len=np.array([0, T]))):
+        with_(s, **kw).validate(cfg)                                    # the ends of each range are legal
+    nobody = with_(s, humans=np.zeros((0, T, 2), f32), human_len=np.zeros(0, np.int64))
+    nobody.validate(cfg)
+
+
+def test_equals_compares_every_field():
+    s = a_state()
+    assert s.equals(with_(s)) and s.equals(a_state())
+    changed = [dict(robot_len=s.robot_len - 1), dict(command_len=s.command_len + 1),
+               dict(humans=s.humans[:1], human_len=s.human_len[:1]), dict(human_len=s.human_len - 1)]
+    for name in ("path", "robot_history", "command_history", "humans"):
+        arr = getattr(s, name).copy()
+        arr.reshape(-1)[0] += 0.05
+        changed.append(dict([(name, arr)]))
+    for kw in changed:
+        assert not s.equals(with_(s, **kw)), kw
+        assert not with_(s, **kw).equals(s), kw
+    near = s.path.copy()
+    near[0, 0] += 0.05
+    assert s.equals(with_(s, path=near), atol=0.06) and not s.equals(with_(s, path=near), atol=0.04)
+    far = with_(s, path=s.path * 0 + 900.0)
+    farther = with_(s, path=s.path * 0 + 900.001)
+    assert not far.equals(farther)                                      # absolute, not relative
+    assert far.equals(farther, atol=0.01)
+
+
+def test_empty_state_is_a_valid_state_at_the_robot():
+    for cfg in (StateConfig(), StateConfig(path_nodes_behind=2, path_nodes_ahead=3, history_steps=4)):
+        e = empty_state(cfg)
+        e.validate(cfg)
+        assert e.path.shape == (cfg.path_nodes, 4) and e.path.dtype == np.float32
+        np.testing.assert_array_equal(e.path, np.tile([0.0, 0.0, 1.0, 0.0], (cfg.path_nodes, 1)))
+        assert e.robot_history.shape == e.command_history.shape == (cfg.history_steps, 2)
+        assert e.robot_history.dtype == e.command_history.dtype == e.humans.dtype == np.float32
+        assert not e.robot_history.any() and not e.command_history.any()
+        assert (e.robot_len, e.command_len, e.num_humans) == (1, 0, 0)
+        assert e.humans.shape == (0, cfg.history_steps, 2) and e.human_len.dtype == np.int64
+
+
+def test_flip_state_mirrors_every_history_and_keeps_the_original():
+    s = a_state()
+    before = {k: np.copy(v) for k, v in dataclasses.asdict(s).items()}
+    f = flip_state(s)
+    np.testing.assert_array_equal(f.robot_history, s.robot_history * [1, -1])
+    np.testing.assert_array_equal(f.command_history, s.command_history * [1, -1])
+    np.testing.assert_array_equal(f.humans, s.humans * [1, -1])
+    np.testing.assert_array_equal(f.path, s.path * [1, -1, 1, -1])
+    assert (f.robot_len, f.command_len) == (s.robot_len, s.command_len)
+    np.testing.assert_array_equal(f.human_len, s.human_len)
+    assert f.human_len is not s.human_len
+    for k, v in dataclasses.asdict(s).items():
+        np.testing.assert_array_equal(v, before[k])                     # the input is untouched
+    assert s.command_history[0, 1] == pytest.approx(0.1) and s.robot_history[0, 0] == pytest.approx(-0.2)
+    a = np.array([0.5, 0.3])
+    assert flip_action(a).tolist() == [0.5, -0.3] and a.tolist() == [0.5, 0.3]
+    chunk = [[0.1, 0.2], [0.3, -0.4]]
+    assert flip_action(chunk).tolist() == [[0.1, -0.2], [0.3, 0.4]]
+
+
+def test_path_segment_uses_the_hint_on_a_closed_path():
+    # A circle: near the seam the hint decides which end of the arc length the robot is at.
+    path = circle_path(8.0)
+    near_end = path.pose_at([path.length - 0.05])[0]
+    _, s = build_state(near_end[None], [], path, np.zeros((0, 2)), s_hint=path.length - 0.2)
+    assert s == pytest.approx(path.length - 0.05, abs=0.02)
+
+
+def test_check_state_range_names_each_field_and_checks_only_valid_rows():
+    s = a_state()
+    check_state_range(s)
+    lim = POSITION_LIMIT
+
+    def setp(name, index, value):
+        arr = getattr(s, name).copy()
+        arr[index] = value
+        return with_(s, **{name: arr})
+    cases = [
+        (setp("path", (0, 0), 1.5 * lim),
+         "^state path positions reach 1.5e[+]03, beyond the documented 1000 m from the robot$"),
+        (setp("path", (3, 1), -1.5 * lim), "^state path positions reach 1.5e[+]03"),
+        (setp("path", (0, 2), 1.5), r"^state path headings reach 1.5, beyond the documented 1 \(cos, sin\)$"),
+        (setp("robot_history", (0, 0), 2 * lim),
+         "^state robot_history reach 2e[+]03, beyond the documented 1000 m from the robot$"),
+        (setp("command_history", (0, 1), 2 * COMMAND_LIMIT),
+         "^state command_history reach 200, beyond the documented 100 m/s or rad/s$"),
+        (setp("humans", (1, 0, 0), 3 * lim),
+         r"^state humans\[1\] reach 3e[+]03, beyond the documented 1000 m from the robot$"),
+        (setp("path", (0, 0), np.nan), "^state path positions contain NaN or inf$"),
+        (setp("robot_history", (s.robot_len - 1, 1), np.inf), "^state robot_history contain NaN or inf$"),
+        (setp("robot_history", (T - 1, 1), np.inf), "^state robot_history contain NaN or inf$"),        # padding too
+        (setp("command_history", (T - 1, 0), np.nan), "^state command_history contain NaN or inf$"),
+        (setp("humans", (0, T - 1, 0), np.nan), "^state humans contain NaN or inf$"),
+        (setp("humans", (0, 0, 1), np.nan), r"^state humans\[0\] contain NaN or inf$"),
+    ]
+    for state, msg in cases:
+        with pytest.raises(ValueError, match=msg):
+            check_state_range(state)
+    # Rows past each length are not range-checked (only for finiteness), nor padded humans.
+    check_state_range(setp("robot_history", (T - 1, 0), 5 * lim))
+    check_state_range(setp("command_history", (T - 1, 0), 5 * COMMAND_LIMIT))
+    check_state_range(setp("humans", (0, T - 1, 0), 5 * lim))
+    check_state_range(with_(setp("humans", (1, 0, 0), 5 * lim), human_len=np.array([2, 0])))
+    check_state_range(setp("path", (0, 0), lim * (1 + 1e-7)))          # float rounding at the limit
+    check_state_range(setp("path", (0, 2), -1.0))
+
+
+def test_build_state_refusals_say_what_and_how_far():
+    pose = np.array([[0.0, 0.0, 0.0]])
+    none = np.zeros((0, 2))
+    cases = [
+        (dict(robot_poses=np.zeros((0, 3))), "^robot_poses must be a non-empty \\(L, 3\\) array of finite values$"),
+        (dict(robot_poses=[[0.0, np.inf, 0.0]]), "^robot_poses must be a non-empty"),
+        (dict(robot_poses=[[2e6, 0.0, 0.0]]),
+         "^robot_poses reach 2e[+]06 m from the world origin, beyond the documented 1e[+]06 m$"),
+        (dict(path=PathPolyline(np.array([[0.0, 0.0], [0.0, -3e6]]))), "^path points reach 3e[+]06 m from the world"),
+        (dict(commands=[[0.1, np.nan]]), "^commands contain NaN or inf$"),
+        (dict(commands=[[0.1, -101.0]]), "^command_history reach 101, beyond the documented 100 m/s or rad/s$"),
+        (dict(human_tracks=[[[1.0, 1.0]], [[np.nan, 1.0]]]), "^a human track contains NaN or inf$"),
+        (dict(human_tracks=[[[1.0, 4e6]]]), "^a human track's points reach 4e[+]06 m from the world origin"),
+        (dict(human_tracks=[[[1.0, 2e3]]]), r"^state humans\[0\] reach 2e[+]03, beyond the documented 1000 m"),
+    ]
+    for kw, msg in cases:
+        args = {"robot_poses": pose, "human_tracks": [], "path": straight_path(), "commands": none, **kw}
+        with pytest.raises(ValueError, match=msg):
+            build_state(**args)
+    # At the limits exactly: accepted.
+    edge = PathPolyline(np.array([[WORLD_LIMIT, 0.0], [WORLD_LIMIT, 5.0]]))
+    state, _ = build_state(np.array([WORLD_LIMIT, 0.0, 0.0]), [[[WORLD_LIMIT, 1.0]]], edge,
+                           [[COMMAND_LIMIT, -COMMAND_LIMIT]])
+    assert state.robot_len == 1 and state.num_humans == 1              # one flat (3,) pose is one pose
+    assert state.command_history[0].tolist() == [COMMAND_LIMIT, -COMMAND_LIMIT]
+
+
+def test_build_state_types_and_lengths():
+    state, _ = build_state([[0.0, 0.0, 0.0]], [[[1.0, 0.5]], np.zeros((0, 2))], straight_path(), [])
+    assert state.path.dtype == state.robot_history.dtype == state.command_history.dtype == np.float32
+    assert state.humans.dtype == np.float32 and state.human_len.dtype == np.int64
+    assert (state.robot_len, state.command_len, state.num_humans) == (1, 0, 1)
+    np.testing.assert_allclose(state.humans[0, 0], [1.0, 0.5])
+    cmds = np.column_stack([np.arange(12.0), -np.arange(12.0)])        # more than T: the last T, in order
+    state, _ = build_state([[0.0, 0.0, 0.0]], [], straight_path(), cmds)
+    assert state.command_len == T
+    np.testing.assert_array_equal(state.command_history[:, 0], np.arange(2.0, 12.0))
+
+
+def test_collate_arrays_pads_and_types():
+    with pytest.raises(ValueError, match="^cannot collate an empty list of states$"):
+        collate_arrays([])
+    a, b = a_state(0), a_state(2)
+    out = collate_arrays([a, b])
+    assert {k: v.dtype for k, v in out.items()} == {
+        "path": np.float32, "robot_history": np.float32, "robot_len": np.int64, "command_history": np.float32,
+        "command_len": np.int64, "humans": np.float32, "human_len": np.int64}
+    assert out["humans"].shape == (2, 2, T, 2) and out["human_len"].tolist() == [[0, 0], [2, 2]]
+    np.testing.assert_array_equal(out["humans"][1], b.humans)
+    assert not out["humans"][0].any()
+    assert out["robot_len"].tolist() == [2, 2] and out["command_len"].tolist() == [1, 1]
+    np.testing.assert_array_equal(out["path"][1], b.path)
+    np.testing.assert_array_equal(out["command_history"][0], a.command_history)
+    np.testing.assert_array_equal(out["robot_history"][1], b.robot_history)
+    alone = collate_arrays([a])
+    assert alone["humans"].shape == (1, 1, T, 2) and alone["human_len"].tolist() == [[0]]   # at least one row
+
+
+def test_state_batch_views_device_and_flip_of_all_and_of_the_bev():
+    states = [a_state(1), a_state(2)]
+    batch = collate_states(states)
+    assert batch.batch_size == 2 and batch.human_mask.tolist() == [[True, False], [True, True]]
+    assert batch.path.dtype == torch.float32 and batch.robot_len.dtype == torch.int64
+    moved = batch.to("cpu")
+    assert moved.bev is None and torch.equal(moved.humans, batch.humans)
+    every = batch.flipped()
+    want = collate_states([flip_state(s) for s in states])
+    for f in ("path", "robot_history", "command_history", "humans", "robot_len", "command_len", "human_len"):
+        assert torch.equal(getattr(every, f), getattr(want, f)), f
+    assert every.bev is None
+    bev = torch.arange(2 * 1 * 3 * 4, dtype=torch.float32).reshape(2, 1, 3, 4)
+    with_bev = StateBatch(*(getattr(batch, f) for f in ("path", "robot_history", "robot_len", "command_history",
+                                                        "command_len", "humans", "human_len")), bev=bev)
+    assert torch.equal(with_bev.to("cpu").bev, bev)
+    f = with_bev.flipped(torch.tensor([False, True]))
+    assert torch.equal(f.bev[0], bev[0]) and torch.equal(f.bev[1], bev[1].flip(-1))   # mirrored left-right
+    assert torch.equal(with_bev.flipped().bev, bev.flip(-1))
+    assert torch.equal(bev, torch.arange(24, dtype=torch.float32).reshape(2, 1, 3, 4))  # the input is untouched
