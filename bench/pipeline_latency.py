@@ -108,7 +108,7 @@ def pct(xs, scale: float = 1e3, unit: str = "ms", q=(50, 99)) -> dict:
 
 
 def run_stack(predict: bool, duration: float, checkpoint: str, noise: float = 0.0,
-              callback_threads: int = 2) -> dict:
+              callback_threads: int = 1) -> dict:
     """One run of the stack; returns what the probe recorded."""
     from geometry_msgs.msg import PoseStamped, TwistStamped
     from nav_msgs.msg import Odometry, Path as PathMsg
@@ -322,16 +322,16 @@ def main() -> None:
     duration = args.seconds or (15.0 if args.quick else 60.0)
 
     runs = {}
-    # "one_thread": the policy node's inference and watchdog in turn on one thread (the baseline
-    # of its two callback groups, issue 16), prediction on.
-    for name, predict, threads in (("off", False, 2), ("on", True, 2), ("one_thread", True, 1)):
+    # "two_threads": the policy node's inference and watchdog on a two-thread executor (its
+    # callback groups apart), against the default one thread; prediction on.
+    for name, predict, threads in (("off", False, 1), ("on", True, 1), ("two_threads", True, 2)):
         rec = run_stack(predict, duration, args.checkpoint, args.noise, threads)
         used = used_tracks(rec, predict)
         runs[name] = {"latency": latency(rec, used), "humans": humans(rec, used)}
     lat = runs["on"]["latency"]
     e2e = lat.pop("_e2e")
     runs["off"]["latency"].pop("_e2e")
-    runs["one_thread"]["latency"].pop("_e2e")
+    runs["two_threads"]["latency"].pop("_e2e")
     off_err, on_err = (runs[k]["humans"]["error_m"].get("p50_m") for k in ("off", "on"))
     summary = {"bench": "pipeline_latency", "quick": args.quick, "seconds": duration, "noise_m": args.noise,
                "end_to_end": lat["end_to_end"], "processing": lat["processing"],
@@ -340,14 +340,15 @@ def main() -> None:
                "humans": {k: runs[k]["humans"] for k in ("off", "on")},
                "prediction_off": {k: runs["off"]["latency"][k] for k in
                                   ("end_to_end", "processing", "state_tick_to_output")},
-               "one_callback_thread": {k: runs["one_thread"]["latency"][k] for k in
+               "two_callback_threads": {k: runs["two_threads"]["latency"][k] for k in
                                        ("end_to_end", "tick_to_command", "state_tick_to_output")},
                "goal_tick_to_command_p99_le_10ms": lat["tick_to_command"].get("p99_ms", float("inf")) <= 10.0,
                "goal_p99_le_30ms": bool(e2e) and float(np.percentile(1e3 * np.asarray(e2e), 99)) <= 30.0,
                "goal_error_halved": off_err is not None and on_err is not None and on_err <= 0.5 * off_err}
-    for name in ("off", "on", "one_thread"):
+    for name in ("off", "on", "two_threads"):
         r = runs[name]
-        print(f"prediction {'on, policy node on one callback thread' if name == 'one_thread' else name}: {r['latency']['traced']} traced commands of {r['latency']['chunks']} "
+        label = "on, policy node on two callback threads" if name == "two_threads" else name
+        print(f"prediction {label}: {r['latency']['traced']} traced commands of {r['latency']['chunks']} "
               f"action chunks over {duration:.0f} s")
         for label, val in [("end to end", r["latency"]["end_to_end"]),
                            ("tick to command (processing)", r["latency"]["processing"]),

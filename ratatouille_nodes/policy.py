@@ -25,10 +25,12 @@ and `/ouster/range_image` and builds the view from the newest scan
 `scan_timeout` of its stamp gives a zero command, as a stale state does. The stack runs either
 kind of model by changing `checkpoint`.
 
-Threads: inference and the watchdog sit in separate callback groups of a two-thread executor
-(`callback_threads: 2`), so a state's inference never waits behind the watchdog's timer; one lock
-orders what they share (the plan, the last good stamp, the command publisher).
-`callback_threads: 1` runs them in turn on one thread.
+Threads: inference and the watchdog sit in separate callback groups, with one lock ordering
+what they share (the plan, the last good stamp, the command publisher). `callback_threads: 2`
+runs them on a two-thread executor, so inference never waits behind a watchdog tick; the default
+`callback_threads: 1` runs them in turn on one thread, because rclpy's multi-threaded executor
+measured about 10 ms slower from state to command (bench/pipeline_latency.py, docs/inference.md)
+while a watchdog tick it could wait behind takes microseconds.
 
 Safety: a watchdog (`watchdog_rate_hz`) publishes a zero command whenever the latest good
 state is older than `state_timeout` (0.5 s, its header stamp against the node clock) or none
@@ -75,7 +77,7 @@ class PolicyNodeParams:
     watchdog_rate_hz: float = 20.0
     frame_id: str = "base_link"
     threads: int = 1                    # inference threads (the node shares two cores with the stack)
-    callback_threads: int = 2           # 2: inference and the watchdog never wait for each other; 1: in turn
+    callback_threads: int = 1           # 1: inference and watchdog in turn (measured faster); 2: apart
     state_topic: str = topics.STATE
     cmd_topic: str = topics.POLICY_COMMAND
     chunk_topic: str = topics.POLICY_CHUNK

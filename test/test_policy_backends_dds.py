@@ -1,6 +1,6 @@
 """The policy node on each inference backend, as real processes over DDS (LOCALHOST, unique
-domains): ONNX Runtime (the default, two callback threads) and torch (the reference, one
-callback thread) publish the chunk the torch library computes, for a crowd and for nobody."""
+domains): ONNX Runtime (the default, one callback thread) and torch (the reference, on two
+callback threads) publish the chunk the torch library computes, for a crowd and for nobody."""
 
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from ratatouille_nodes.common import RELIABLE_QOS  # noqa: E402
 START_TIMEOUT = 60.0   # two processes start together on a busy 2-core machine
 # The shield off: this compares the network output, not its safety decisions (test_nodes_dds.py).
 BACKENDS = {"onnxruntime": {"backend": "onnxruntime", "shield.enabled": False},
-            "torch": {"backend": "torch", "callback_threads": 1, "shield.enabled": False}}
+            "torch": {"backend": "torch", "callback_threads": 2, "shield.enabled": False}}
 
 
 @pytest.fixture(scope="module")
