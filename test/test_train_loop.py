@@ -369,7 +369,8 @@ def test_no_validation_episodes_validates_on_the_training_samples(dataset, tmp_p
     cfg = cfg_of(steps=2, val_fraction=0.0)
     with caplog.at_level(logging.WARNING, logger="ratatouille.learn.train"):
         train(cfg, dataset, tmp_path, progress=False)
-    assert "no validation episodes; validation loss is computed on training samples" in caplog.text
+    assert [r.getMessage() for r in caplog.records] == [
+        "no validation episodes; validation loss is computed on training samples"]
     val = float(rows_of(tmp_path / "eval.csv")[-1][1])
     last = read_checkpoint(tmp_path / "last.pt")
     assert val == pytest.approx(validation_loss(policy_with(cfg, last["state_dict"]), DemoDataset.load(dataset)),
@@ -399,5 +400,61 @@ def test_a_failing_plot_never_loses_a_finished_run(dataset, tmp_path, monkeypatc
     monkeypatch.setattr("ratatouille.learn.curves.plot_training_curves", broken)
     with caplog.at_level(logging.WARNING, logger="ratatouille.learn.train"):
         summary = train(cfg_of(steps=2), dataset, tmp_path, progress=False)
-    assert "could not plot the training curves: no display" in caplog.text
+    assert [r.getMessage() for r in caplog.records] == ["could not plot the training curves: no display"]
     assert json.loads((tmp_path / "summary.json").read_text()) == summary and (tmp_path / "policy.pt").exists()
+
+
+# ---------------------------------------------------------------- set-up details
+def test_the_first_network_is_the_seeds(dataset, tmp_path):
+    # lr 0 and no perturbation: no step moves the weights, so the run ends with the network it
+    # started from, which must be the one the seed's own generator makes.
+    cfg = cfg_of(steps=2, lr=0.0, weight_decay=0.0, perturb=False, seed=4)
+    train(cfg, dataset, tmp_path, progress=False)
+    want = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(4)).state_dict()
+    got = read_checkpoint(tmp_path / "last.pt")["state_dict"]
+    for k, v in want.items():
+        assert torch.equal(got[k], v), k
+
+
+def test_the_policy_goes_to_the_ranks_device(dataset, tmp_path, monkeypatch):
+    moved = []
+
+    class Spy(RatatouillePolicy):
+        def to(self, *args, **kwargs):
+            moved.append(args[0] if args else kwargs.get("device"))
+            return super().to(*args, **kwargs)
+
+    monkeypatch.setattr(train_mod, "RatatouillePolicy", Spy)
+    device = torch.device("cpu", 0)                  # a device object of its own, to tell it from a default
+    monkeypatch.setattr(train_mod, "setup_distributed", lambda: DistInfo(rank=0, world=1, device=device))
+    train(cfg_of(steps=1, perturb=False), dataset, tmp_path, progress=False)
+    assert moved[0] == device
+
+
+def test_run_directory_config_and_progress(dataset, tmp_path, capsys):
+    out = tmp_path / "runs" / "nested" / "a"          # parents made as needed
+    cfg = cfg_of(steps=1, perturb=False)
+    train(cfg, dataset, out)                          # the progress bar is on by default
+    assert "train ratatouille" in capsys.readouterr().err
+    text = (out / "config.json").read_text()
+    lines = text.splitlines()
+    keys = [ln.split('"')[1] for ln in lines if ln.startswith('  "')]   # top level: indented by two
+    assert keys == sorted(cfg.to_dict()) and lines[0] == "{" and lines[-1] == "}"   # one key a line, sorted
+    train(cfg_of(steps=1, perturb=False), dataset, tmp_path / "quiet", progress=False)
+    assert "train ratatouille" not in capsys.readouterr().err
+
+
+def test_a_bev_policy_trains_on_its_images(dataset, tmp_path, caplog):
+    cfg = make_config("scand", "smoke", batch_size=8, steps=2)
+    with caplog.at_level(logging.INFO, logger="ratatouille.learn.train"):
+        train(cfg, dataset, tmp_path, progress=False)
+    train_data, val_data = split(dataset, cfg)
+    (msg,) = [r.getMessage() for r in caplog.records if r.getMessage().startswith("BEV images")]
+    head, seconds = msg.rsplit(" cast in ", 1)
+    assert head == f"BEV images of {len(train_data) + len(val_data)} samples"
+    assert seconds.endswith(" s") and 0.0 <= float(seconds[:-2]) < 60.0
+    last = read_checkpoint(tmp_path / "last.pt")
+    policy = policy_with(cfg, last["state_dict"])
+    val = float(rows_of(tmp_path / "eval.csv")[-1][1])
+    assert val == pytest.approx(validation_loss(policy, val_data, bev=BevImages(val_data, cfg.policy.bev)),
+                                rel=1e-5)
