@@ -458,3 +458,21 @@ def test_a_bev_policy_trains_on_its_images(dataset, tmp_path, caplog):
     val = float(rows_of(tmp_path / "eval.csv")[-1][1])
     assert val == pytest.approx(validation_loss(policy, val_data, bev=BevImages(val_data, cfg.policy.bev)),
                                 rel=1e-5)
+
+
+def test_validation_batches_go_to_the_policys_device(dataset):
+    """Regression: validation fed CPU batches to the network wherever it was, so a GPU rank under
+    torchrun failed at its first evaluation. Here the network sits on the "meta" device (no data, so
+    its loss is replaced by a recorder): every batch must arrive there, its BEV images included."""
+    cfg = make_config("scand", "smoke")
+    data = DemoDataset.load(dataset)
+    policy = RatatouillePolicy(cfg.policy).to("meta")
+    seen = []
+
+    def loss(states, target, mask):
+        seen.append({t.device.type for t in (states.path, states.humans, states.bev, target, mask)})
+        return torch.tensor(1.0)
+
+    policy.loss = loss
+    assert validation_loss(policy, data, batch_size=12, bev=BevImages(data, cfg.policy.bev)) == 1.0
+    assert seen == [{"meta"}] * 3

@@ -128,16 +128,20 @@ def make_optimizer(cfg: TrainConfig, params) -> torch.optim.Optimizer:
 @torch.no_grad()
 def validation_loss(policy: RatatouillePolicy, data: DemoDataset, batch_size: int = 1024,
                     bev: BevImages | None = None) -> float:
-    """Mean loss over ``data`` in eval mode, without augmentation (``bev``: its BEV images)."""
+    """Mean loss over ``data`` in eval mode, without augmentation (``bev``: its BEV images).
+
+    Each batch goes to the policy's device (a GPU rank's network under torchrun)."""
     was = policy.training
     policy.eval()
     total, n = 0.0, 0
     h = policy.config.horizon
+    device = next(policy.parameters()).device
     for start in range(0, len(data), batch_size):
         idx = torch.arange(start, min(start + batch_size, len(data)))
         states, target, mask = data.batch(idx, h)
         if bev is not None:
             states.bev = bev.batch(idx)
+        states, target, mask = states.to(device), target.to(device), mask.to(device)
         total += float(policy.loss(states, target, mask)) * len(idx)
         n += len(idx)
     policy.train(was)
