@@ -18,6 +18,7 @@ killed / (killed + survived - equivalent); and each module's score at its first 
     bash scripts/mutation.sh [--only mux,reward] [--children 2]
     python scripts/mutation.py --report     # rewrite the report (e.g. after editing the equivalents)
     python scripts/mutation.py --only mux --out /tmp/m    # a scratch run: runs/mutation is left alone
+    python scripts/mutation.py --only train --out /tmp/m --tests test/test_train_loop.py   # fewer tests
 
 Slow (minutes per module): not part of the default test run. docs/testing.md has the figures.
 """
@@ -156,7 +157,11 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=OUT,
                     help=f"where the copies, summary.json and report.md go (default {OUT.relative_to(ROOT)}; "
                          "another folder for a scratch run that leaves the recorded scores alone)")
+    ap.add_argument("--tests", default="",
+                    help="comma-separated test files in place of the table's (scratch runs only, with --out)")
     args = ap.parse_args(argv)
+    if args.tests and args.out.resolve() == OUT.resolve():
+        raise SystemExit("--tests gives scores that are not the table's: use it with --out")
     set_out(args.out)
     summary = json.loads((OUT / "summary.json").read_text()) if (OUT / "summary.json").exists() else {}
     if args.report:
@@ -172,6 +177,7 @@ def main(argv=None) -> int:
                             text=True).stdout.strip()
     for name in names:
         module, tests = MODULES[name]
+        tests = [t for t in args.tests.split(",") if t] or tests
         work = prepare(name, module, tests)
         t0 = time.perf_counter()
         print(f"[mutation] {name}: mutating {module}, tests {' '.join(tests)}", flush=True)
