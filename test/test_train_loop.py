@@ -476,3 +476,110 @@ def test_validation_batches_go_to_the_policys_device(dataset):
     policy.loss = loss
     assert validation_loss(policy, data, batch_size=12, bev=BevImages(data, cfg.policy.bev)) == 1.0
     assert seen == [{"meta"}] * 3
+
+
+# ---------------------------------------------------------------- what a resume restores, and the rest
+def test_a_run_without_any_best_exports_the_network_it_started_from(dataset, tmp_path):
+    # best_after beyond the run: no evaluation qualifies, so the kept "best" is the initial network
+    # (a copy, not the live weights, which trained on).
+    cfg = cfg_of(steps=3, best_after=10, perturb=False, seed=2)
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    assert summary["best_step"] == 0 and summary["best_score"] == float("-inf")
+    start = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(2)).state_dict()
+    final = read_checkpoint(tmp_path / "policy.pt")["state_dict"]
+    trained = read_checkpoint(tmp_path / "last.pt")["state_dict"]
+    assert all(torch.equal(final[k], v) for k, v in start.items())
+    assert not all(torch.equal(trained[k], v) for k, v in start.items())
+    assert not (tmp_path / "best.pt").exists()
+
+
+def test_resume_restores_the_best_and_says_where_it_resumed(dataset, tmp_path, caplog):
+    scores = iter([0.5, 0.9, 0.1, 0.1, 0.2, 0.3])   # the best (step 2) is before the pause at step 3
+    cfg = cfg_of(best_metric="closed_loop", val_scenarios="validation")
+
+    def run(**kw):
+        return train(cfg, dataset, tmp_path, progress=False, evaluator=lambda policy: {"score": next(scores)}, **kw)
+
+    run(stop_at_step=3)
+    paused = read_checkpoint(tmp_path / "last.pt")
+    assert json.loads(paused["meta"]) == {"preset": "ratatouille", "step": 3}
+    with caplog.at_level(logging.INFO, logger="ratatouille.learn.train"):
+        summary = run()
+    assert f"resumed from {tmp_path / 'last.pt'} at step 3" in [r.getMessage() for r in caplog.records]
+    assert (summary["best_step"], summary["best_score"]) == (2, 0.9)
+    events = [r[4] for r in rows_of(tmp_path / "eval.csv")[1:]]
+    assert events == ["best perturb(0.3, reset to step 1)", "best perturb(0.3, reset to step 2)",
+                      "perturb(0.3, reset to step 2)", "perturb(0.3, reset to step 2)",
+                      "perturb(0.3, reset to step 2)", ""]
+    best = read_checkpoint(tmp_path / "best.pt")["state_dict"]
+    final = read_checkpoint(tmp_path / "policy.pt")["state_dict"]
+    assert all(torch.equal(final[k], v) for k, v in best.items())
+
+
+def test_a_checkpoint_from_before_best_step_was_kept_resumes_without_a_best(dataset, tmp_path):
+    cfg = cfg_of()
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=2)
+    ckpt = read_checkpoint(tmp_path / "last.pt")
+    del ckpt["best_step"]
+    torch.save(ckpt, tmp_path / "last.pt")
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=3)
+    # Step 3 scores above or below the restored best_score; either way no step is known to restore.
+    event = rows_of(tmp_path / "eval.csv")[3][4]
+    assert event in ("best perturb(0.3, reset to step 3)", "perturb(0.3, no best yet)")
+
+
+def test_a_damaged_checkpoint_is_refused_naming_it(dataset, tmp_path):
+    cfg = cfg_of()
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=2)
+    ckpt = read_checkpoint(tmp_path / "last.pt")
+    name = next(iter(ckpt["state_dict"]))
+    del ckpt["state_dict"][name]
+    torch.save(ckpt, tmp_path / "last.pt")
+    with pytest.raises(ValueError, match=rf"^{tmp_path / 'last.pt'}: weights do not fit the network: missing {name}"):
+        train(cfg, dataset, tmp_path, progress=False)
+
+
+def test_the_evaluator_scores_the_network_being_trained(dataset, tmp_path):
+    cfg = cfg_of(steps=3, best_metric="closed_loop", val_scenarios="validation", perturb=False)
+    _, val_data = split(dataset, cfg)
+    train(cfg, dataset, tmp_path, progress=False,
+          evaluator=lambda policy: {"score": -validation_loss(policy, val_data)})
+    rows = rows_of(tmp_path / "eval.csv")[1:]
+    assert [float(r[2]) for r in rows] == pytest.approx([-float(r[1]) for r in rows], rel=1e-6)
+
+
+def test_the_progress_bar_counts_from_where_a_run_resumes(dataset, tmp_path, capsys):
+    cfg = cfg_of()
+    train(cfg, dataset, tmp_path, stop_at_step=3)
+    capsys.readouterr()
+    train(cfg, dataset, tmp_path)
+    err = capsys.readouterr().err
+    assert "train ratatouille" in err and "3/6" in err and "6/6" in err and "7/6" not in err
+
+
+def test_step_times_fit_in_the_elapsed_time(dataset, tmp_path):
+    train(cfg_of(log_every=3), dataset, tmp_path, progress=False)
+    elapsed = 0.0
+    for r in rows_of(tmp_path / "train.csv")[1:]:
+        data_ms, step_ms, now = float(r[2]), float(r[3]), float(r[4])
+        assert data_ms <= step_ms and 3 * step_ms / 1e3 <= now - elapsed + 1e-3   # 3 steps per row
+        elapsed = now
+
+
+def test_a_second_rank_trains_on_its_half_of_each_batch_and_writes_nothing(dataset, tmp_path, monkeypatch):
+    """DDP's wiring without a process group: rank 1 of 2 (no files: rank 0 writes them)."""
+    seen = []
+    real = train_mod.flip_batch
+    monkeypatch.setattr(train_mod, "flip_batch", lambda s, t, which: (seen.append(which.clone()), real(s, t, which))[1])
+    monkeypatch.setattr(train_mod, "setup_distributed", lambda: DistInfo(rank=1, world=2))
+    monkeypatch.setattr(train_mod.nn.parallel, "DistributedDataParallel", lambda module, device_ids=None: module)
+    monkeypatch.setattr(train_mod.dist, "barrier", lambda: None)
+    monkeypatch.setattr(train_mod.dist, "destroy_process_group", lambda: None)
+    cfg = cfg_of(steps=3, perturb=False)
+    summary = train(cfg, dataset, tmp_path / "rank1", progress=False)
+    assert summary["steps"] == 3 and not (tmp_path / "rank1").exists()
+    train_data, _ = split(dataset, cfg)
+    replay = GlobalBatchSampler(len(train_data), cfg.batch_size, cfg.seed + 1)
+    assert len(seen) == 3
+    for which in seen:
+        assert torch.equal(which, replay.next()[1][4:8])              # the second 4 of the global 8
