@@ -583,3 +583,154 @@ def test_a_second_rank_trains_on_its_half_of_each_batch_and_writes_nothing(datas
     assert len(seen) == 3
     for which in seen:
         assert torch.equal(which, replay.next()[1][4:8])              # the second 4 of the global 8
+
+
+# ---------------------------------------------------------------- distributed wiring, clocks, checkpoints
+def test_setup_distributed_under_torchrun(monkeypatch):
+    calls = {}
+    monkeypatch.setenv("WORLD_SIZE", "2")
+    monkeypatch.setattr(train_mod.dist, "init_process_group", lambda backend: calls.setdefault("backend", backend))
+    monkeypatch.setattr(train_mod.dist, "get_rank", lambda: 1)
+    monkeypatch.setattr(train_mod.torch.cuda, "is_available", lambda: False)
+    assert setup_distributed() == DistInfo(rank=1, world=2, device=torch.device("cpu"))
+    assert calls == {"backend": "gloo"}
+    calls.clear()
+    monkeypatch.setattr(train_mod.torch.cuda, "is_available", lambda: True)
+    monkeypatch.setattr(train_mod.torch.cuda, "set_device", lambda device: calls.setdefault("set", device))
+    monkeypatch.setenv("LOCAL_RANK", "1")
+    assert setup_distributed() == DistInfo(rank=1, world=2, device=torch.device("cuda:1"))
+    assert calls == {"backend": "nccl", "set": torch.device("cuda:1")}
+    calls.clear()
+    monkeypatch.delenv("LOCAL_RANK")
+    assert setup_distributed().device == torch.device("cuda:0") and calls["set"] == torch.device("cuda:0")
+
+
+def test_train_csv_by_hand_with_a_fixed_clock_and_a_frozen_network(dataset, tmp_path, monkeypatch):
+    """lr 0 keeps the starting network, so each step's loss can be recomputed from the replayed batch;
+    a clock that advances 1 s per reading makes the timing columns exact."""
+    ticks = iter(range(10_000))
+
+    class Clock:
+        @staticmethod
+        def perf_counter():
+            return float(next(ticks))
+
+    monkeypatch.setattr(train_mod, "time", Clock)
+    cfg = cfg_of(steps=6, log_every=4, lr=0.0, weight_decay=0.0, perturb=False, checkpoint_every=100)
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    train_data, _ = split(dataset, cfg)
+    policy = RatatouillePolicy(cfg.policy, torch.Generator().manual_seed(cfg.seed))
+    replay = GlobalBatchSampler(len(train_data), cfg.batch_size, cfg.seed + 1)
+    losses = []
+    with torch.no_grad():
+        for _ in range(6):
+            idx, flips = replay.next()
+            states, target, mask = train_data.batch(idx, cfg.policy.horizon)
+            states, target = train_mod.flip_batch(states, target, flips)
+            losses.append(float(policy.loss(states, target, mask)))
+    rows = [[float(x) for x in r] for r in rows_of(tmp_path / "train.csv")[1:]]
+    # Clock readings: t_start = 0; each step reads t0, t1, t2 (data 1 s, step 2 s); a logged row reads
+    # the clock once more (elapsed). Steps 1-4: readings 1..12, row at 13; steps 5-6: 14..19, row at 20.
+    assert [r[0] for r in rows] == [4, 6]
+    assert rows[0][1] == pytest.approx(sum(losses[:4]) / 4, rel=1e-5)
+    assert rows[1][1] == pytest.approx(sum(losses[4:]) / 2, rel=1e-5)
+    assert [r[2:] for r in rows] == [[1000.0, 2000.0, 13.0], [1000.0, 2000.0, 20.0]]
+    assert summary["elapsed_s"] == 21.0
+
+
+def test_elapsed_times_are_within_the_wall_time(dataset, tmp_path):
+    import time
+    t0 = time.perf_counter()
+    summary = train(cfg_of(log_every=3), dataset, tmp_path, progress=False)
+    wall = time.perf_counter() - t0
+    assert 0 < summary["elapsed_s"] <= wall
+    assert all(0 < float(r[4]) <= wall for r in rows_of(tmp_path / "train.csv")[1:])
+    text = (tmp_path / "summary.json").read_text()
+    assert text.splitlines()[1].startswith('  "preset": ')                # indented, one key a line
+
+
+def test_evaluations_every_eval_every_steps_and_at_the_end(dataset, tmp_path):
+    train(cfg_of(steps=5, eval_every=2, perturb_period=2), dataset, tmp_path, progress=False)
+    rows = rows_of(tmp_path / "eval.csv")[1:]
+    assert [r[0] for r in rows] == ["2", "4", "5"]
+    assert rows[0][4] == "best perturb(0.3, reset to step 2)" and rows[2][4] in ("", "best")
+
+
+def test_a_reset_puts_the_best_network_back_before_perturbing(dataset, tmp_path):
+    # alpha 0: the perturbation after the step-3 evaluation is the reset alone, and the pause at step 3
+    # checkpoints the network it leaves: step 1's, the best.
+    it = iter([0.9, 0.1, 0.1])
+    cfg = cfg_of(best_metric="closed_loop", val_scenarios="validation", perturb_alpha=0.0)
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=3, evaluator=lambda policy: {"score": next(it)})
+    now = read_checkpoint(tmp_path / "last.pt")["state_dict"]
+    best = read_checkpoint(tmp_path / "best.pt")["state_dict"]
+    assert all(torch.equal(now[k], v) for k, v in best.items())
+
+
+def test_training_checkpoints_every_checkpoint_every_steps_and_at_the_end(dataset, tmp_path, monkeypatch):
+    saved = []
+    real = torch.save
+
+    def spy(obj, path, *args, **kwargs):
+        if str(path).endswith("last.pt.tmp"):
+            saved.append(obj["step"])
+        return real(obj, path, *args, **kwargs)
+
+    monkeypatch.setattr(train_mod.torch, "save", spy)
+    train(cfg_of(steps=7, checkpoint_every=3), dataset, tmp_path, progress=False)
+    assert saved == [3, 6, 7]
+    assert not (tmp_path / "last.pt.tmp").exists()
+
+
+def test_the_progress_bar_shows_the_last_loss_and_the_best(dataset, tmp_path, capsys):
+    train(cfg_of(steps=4, log_every=2), dataset, tmp_path)
+    err = capsys.readouterr().err
+    last = rows_of(tmp_path / "train.csv")[-1]
+    # the postfix is set when a row is logged, before that step's evaluation: the best of step 3
+    best = float(rows_of(tmp_path / "eval.csv")[-2][3])
+    assert f"loss={float(last[1]):.4f}" in err and f"best={best:.4f}" in err
+
+
+def test_ddp_wraps_the_loss_and_closes_the_group(dataset, tmp_path, monkeypatch):
+    wrapped, closed = [], []
+    monkeypatch.setattr(train_mod, "setup_distributed", lambda: DistInfo(rank=0, world=2))
+
+    def ddp(module, device_ids="unset"):
+        wrapped.append((type(module).__name__, device_ids))
+        return module
+
+    monkeypatch.setattr(train_mod.nn.parallel, "DistributedDataParallel", ddp)
+    monkeypatch.setattr(train_mod.dist, "barrier", lambda: closed.append("barrier"))
+    monkeypatch.setattr(train_mod.dist, "destroy_process_group", lambda: closed.append("destroy"))
+    summary = train(cfg_of(steps=2, perturb=False), dataset, tmp_path, progress=False)
+    assert summary["finished"] and (tmp_path / "policy.pt").exists()          # rank 0 writes the files
+    assert wrapped == [("LossModule", None)]                                   # CPU: no device ids
+    assert closed == ["barrier", "destroy"]
+
+
+def test_every_training_batch_goes_to_the_ranks_device(dataset, tmp_path, monkeypatch):
+    """The batches are moved to ``DistInfo.device`` (here ``cpu:0``, an object of its own: a tensor on
+    it reports plain ``cpu``, so only the calls tell). A GPU rank would otherwise get CPU batches."""
+    device = torch.device("cpu", 0)
+    moved = []
+
+    class Rec(torch.Tensor):
+        def to(self, *args, **kwargs):
+            moved.append(args[0] if args else kwargs.get("device"))
+            return super().to(*args, **kwargs).as_subclass(torch.Tensor)
+
+    real_batch = DemoDataset.batch
+
+    def batch(self, index, horizon):
+        states, target, mask = real_batch(self, index, horizon)
+        for f in ("path", "robot_history", "robot_len", "command_history", "command_len", "humans", "human_len"):
+            setattr(states, f, getattr(states, f).as_subclass(Rec))
+        return states, target.as_subclass(Rec), mask.as_subclass(Rec)
+
+    monkeypatch.setattr(DemoDataset, "batch", batch)
+    monkeypatch.setattr(train_mod, "setup_distributed", lambda: DistInfo(rank=0, world=1, device=device))
+    moved.clear()
+    train(cfg_of(steps=2, perturb=False, flip=False), dataset, tmp_path, progress=False)
+    # 7 state fields, the target and the mask at each of the 2 steps (validation batches go to the
+    # parameters' device, which a tensor reports as plain "cpu": see the meta-device test)
+    assert moved.count(device) == 9 * 2
