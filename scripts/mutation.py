@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import ast
 import difflib
+import functools
 import json
 import os
 import re
@@ -94,20 +95,28 @@ def set_out(path: Path) -> None:
     OUT.mkdir(parents=True, exist_ok=True)
 
 
+def _function_sources(path: Path) -> dict:
+    """Function name -> its source, for every function of a mutated file (parsed once per version)."""
+    return _parsed(path, path.stat().st_mtime_ns) if path.exists() else {}
+
+
+@functools.lru_cache(maxsize=4)
+def _parsed(path: Path, mtime_ns: int) -> dict:
+    src = path.read_text()
+    lines = src.split("\n")           # ast's line numbers count newlines only
+    return {n.name: "\n".join(lines[n.lineno - 1:n.end_lineno]) for n in ast.walk(ast.parse(src))
+            if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))}
+
+
 def mutated_line(work: Path, module: str, mutant: str) -> str | None:
     """The line(s) ``mutant`` changes, as mutmut wrote them (stripped, joined by " / "); None if not found.
 
     Read from the mutated copy of ``module`` under ``work/mutants``: the mutant's function
     against the original (``..._mutmut_orig``), both renamed alike before the diff.
     """
-    path = work / "mutants" / module
-    if not path.exists():
-        return None
-    src = path.read_text()
+    defs = _function_sources(work / "mutants" / module)
     func = mutant.rsplit(".", 1)[-1]
     orig = re.sub(r"__mutmut_\d+$", "__mutmut_orig", func)
-    defs = {n.name: ast.get_source_segment(src, n) for n in ast.walk(ast.parse(src))
-            if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef)) and n.name in (func, orig)}
     if func not in defs or orig not in defs:
         return None
     a = defs[orig].replace(orig, "F").splitlines()
