@@ -48,7 +48,7 @@ EQUIVALENTS = ROOT / "scripts" / "mutation_equivalents.yaml"
 MODULES = {
     "mux": ("src/ratatouille/runtime/mux.py", ["test/test_mux.py"]),
     "chunk_execution": ("src/ratatouille/core/chunk_execution.py", ["test/test_chunk_execution.py"]),
-    "state": ("src/ratatouille/core/state.py", ["test/test_state.py", "test/test_train.py"]),
+    "state": ("src/ratatouille/core/state.py", ["test/test_state.py", "test/test_train_loop.py", "test/test_train.py"]),
     "state_assembly": ("src/ratatouille/core/state_assembly.py", ["test/test_state_assembly.py"]),
     "extract": ("src/ratatouille/bags/extract.py", ["test/test_extract_rules.py", "test/test_bags.py"]),
     "checkpoint": ("src/ratatouille/policy/checkpoint.py", ["test/test_policy.py", "test/test_contract.py"]),
