@@ -47,7 +47,8 @@ def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None =
     The contract (:mod:`ratatouille.core.contract`) lets the torch-free state node build states
     to this checkpoint's period and shape, or refuse to start when its parameters disagree. The
     ONNX export (``NAME.onnx``, :mod:`ratatouille.policy.inference`, carrying this file's SHA-256)
-    is what the policy node runs on ONNX Runtime; the robot never exports at start-up.
+    is what the policy node runs on ONNX Runtime (:mod:`.onnx_export`); the robot never exports at
+    start-up.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -56,9 +57,9 @@ def save_policy(path: str | Path, policy: RatatouillePolicy, meta: dict | None =
     tmp.replace(path)
     write_policy_contract(path, policy.config)
     if onnx:
-        from .inference import write_onnx     # imports onnx: only when a file is written
+        from .onnx_export import write_export     # imports onnx: only when a file is written
 
-        write_onnx(path, policy=policy)
+        write_export(path, policy)
     return path
 
 

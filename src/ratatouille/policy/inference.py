@@ -12,12 +12,9 @@ chunk executor take. They run the same network:
     overhead, not the 9 MFLOP of arithmetic, sets the torch latency; ONNX Runtime runs the
     fixed graph without it (bench/policy_latency.py measures both in one run).
 
-The export runs the human GRU on every padded row (``skip_padded=False``, see
-:class:`~ratatouille.policy.encoder.StateEncoder`) so that its shapes never depend on the data;
-a state with no humans is fed one padded row with length 0, masked out by the attention as in
-training, so the graph never sees an empty batch.
+The export (:mod:`.onnx_export`) handles an empty crowd and a BEV policy's image.
 
-An exported file sits beside its checkpooint (``models/x.pt`` -> ``models/x.onnx``), written by
+An exported file sits beside its checkpoint (``models/x.pt`` -> ``models/x.onnx``), written by
 :func:`~ratatouille.policy.save_policy` with every policy file and by ``ratatouille
 export-onnx`` for older ones, and records the checkpoint's SHA-256 in its metadata. The robot
 never exports at start-up: a missing file, or one whose hash does not match (the checkpoint was
@@ -26,28 +23,21 @@ retrained or replaced), is refused with the command that makes the right one.
 
 from __future__ import annotations
 
-import io
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 import torch
-from torch import nn
 
 from ratatouille.core.contract import file_sha256
-from ratatouille.core.state import _BATCH_FIELDS, PolicyState, StateBatch, collate_arrays, collate_states
+from ratatouille.core.state import PolicyState, collate_arrays, collate_states
 from .checkpoint import CheckpointError, load_policy
+from .onnx_export import OUTPUTS, SHA_KEY, export_onnx, onnx_path_for, write_export
 from .config import PolicyConfig
 from .model import RatatouillePolicy
 
 BACKENDS = ("onnxruntime", "torch")
-#: ONNX opset of the exports (ONNX Runtime 1.32 runs up to 23).
-OPSET = 17
-#: Metadata key of an exported file: the SHA-256 of the checkpoint it was exported from.
-SHA_KEY = "checkpoint_sha256"
-OUTPUTS = ("logits", "chunks")
 
 class PolicyInference(Protocol):
     """What the policy node needs of a backend."""
@@ -69,16 +59,6 @@ def state_bev(state: PolicyState, config: PolicyConfig) -> np.ndarray:
     from ratatouille.core.bev import bev_from_discs, newest_positions
 
     return bev_from_discs(newest_positions(state.humans, state.human_len), config.bev)
-
-
-def _inputs(config: PolicyConfig) -> tuple[str, ...]:
-    """The exported graph's inputs: the batch's fields, and the BEV for a BEV policy."""
-    return _BATCH_FIELDS + (("bev",) if config.encoder == "bev" else ())
-
-
-def onnx_path_for(checkpoint: str | Path) -> Path:
-    """``models/x.pt`` -> ``models/x.onnx``."""
-    return Path(checkpoint).with_suffix(".onnx")
 
 
 def _softmax(logits: np.ndarray) -> np.ndarray:
@@ -105,62 +85,12 @@ class TorchInference:
             return (out.probs[0].numpy().astype(np.float64), out.chunks[0].numpy().astype(np.float64))
 
 
-class _GraphPolicy(nn.Module):
-    """The policy with plain tensor inputs and outputs, in the order of ``_BATCH_FIELDS``."""
-
-    def __init__(self, policy: RatatouillePolicy):
-        super().__init__()
-        self.policy = policy
-
-    def forward(self, *tensors: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        out = self.policy(StateBatch(*tensors), skip_padded=False)     # bev last, when an input
-        return out.logits, out.chunks
-
-
-def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes:
-    """The policy as an ONNX model (batch and crowd size dynamic), with the checkpoint's hash."""
-    import onnx   # export-time only; ONNX Runtime alone runs the result
-
-    from ratatouille.core.state import empty_state
-
-    example = collate_arrays([empty_state(policy.config.state)] * 2)
-    example["humans"] = np.repeat(example["humans"], 3, axis=1)      # a crowd of 3, 2 states
-    example["human_len"] = np.repeat(example["human_len"], 3, axis=1)
-    inputs = _inputs(policy.config)
-    if "bev" in inputs:
-        example["bev"] = np.zeros((2, *policy.config.bev.shape), dtype=np.float32)
-    args = tuple(torch.from_numpy(example[f]) for f in inputs)
-    dynamic = {f: {0: "batch"} for f in inputs}
-    dynamic["humans"] = {0: "batch", 1: "humans"}
-    dynamic["human_len"] = {0: "batch", 1: "humans"}
-    dynamic.update({o: {0: "batch"} for o in OUTPUTS})
-    buffer = io.BytesIO()
-    # Traced with gradients enabled: without them, eval-mode attention takes torch's fused
-    # fast path, an operator ONNX does not have (the two paths compute the same function).
-    with warnings.catch_warnings(), torch.enable_grad():
-        # The GRU warning is about an implicit initial state sized to the example's batch; the
-        # exporter emits a zero state sized from the input, which the tests check at several sizes.
-        warnings.simplefilter("ignore")
-        torch.onnx.export(_GraphPolicy(policy).eval(), args, buffer, dynamo=False, opset_version=OPSET,
-                          input_names=list(inputs), output_names=list(OUTPUTS),
-                          dynamic_axes=dynamic)
-    model = onnx.load_from_string(buffer.getvalue())
-    entry = model.metadata_props.add()
-    entry.key, entry.value = SHA_KEY, checkpoint_sha256
-    return model.SerializeToString()
-
-
 def write_onnx(checkpoint: str | Path, out: str | Path | None = None,
                policy: RatatouillePolicy | None = None) -> Path:
     """Export the policy file ``checkpoint`` to ``out`` (default: beside it, ``.onnx``), atomically.
 
     ``policy``: the network already loaded from that file (saves loading it again)."""
-    out = Path(out) if out else onnx_path_for(checkpoint)
-    data = export_onnx(policy if policy is not None else load_policy(checkpoint), file_sha256(checkpoint))
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_bytes(data)
-    tmp.replace(out)
-    return out
+    return write_export(checkpoint, policy if policy is not None else load_policy(checkpoint), out)
 
 
 @dataclass
