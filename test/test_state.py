@@ -355,3 +355,73 @@ def test_state_batch_views_device_and_flip_of_all_and_of_the_bev():
     assert torch.equal(f.bev[0], bev[0]) and torch.equal(f.bev[1], bev[1].flip(-1))   # mirrored left-right
     assert torch.equal(with_bev.flipped().bev, bev.flip(-1))
     assert torch.equal(bev, torch.arange(24, dtype=torch.float32).reshape(2, 1, 3, 4))  # the input is untouched
+
+
+def test_inputs_are_read_as_float64_whatever_their_dtype():
+    poses = np.array([[0.3, 0.1, 0.7], [0.5, 0.2, 0.9]], np.float32)
+    tracks = [np.array([[2.0, 1.0], [2.1, 1.2]], np.float32)]
+    cmds = np.array([[0.3, 0.1]], np.float32)
+    as32, _ = build_state(poses, tracks, circle_path(8.0), cmds)
+    as64, _ = build_state(poses.astype(np.float64), [t.astype(np.float64) for t in tracks], circle_path(8.0),
+                          cmds.astype(np.float64))
+    assert as32.equals(as64)                # float32 inputs: the float64 values they hold, computed in float64
+
+
+def test_no_humans_still_has_int64_lengths():
+    state, _ = build_state([[0.0, 0.0, 0.0]], [], straight_path(), [])
+    assert state.human_len.dtype == np.int64 and state.human_len.shape == (0,)
+    assert state.humans.dtype == np.float32 and state.humans.shape == (0, T, 2)
+
+
+def test_a_heading_is_no_world_coordinate():
+    state, _ = build_state([[1.0, 0.0, 3.0e6]], [], straight_path(), [])   # absurd but finite: no position
+    assert state.robot_len == 1
+
+
+def test_the_hint_keeps_the_robot_on_its_branch_of_a_hairpin():
+    # Out along y = 0 and back along y = 0.3: at (2, 0.2) the way back is nearer (0.1 m), but a robot
+    # that was at s = 2 on the way out is still on it.
+    hairpin = PathPolyline(np.array([[0.0, 0.0], [5.0, 0.0], [5.0, 0.3], [0.0, 0.3]]))
+    _, free = build_state([[2.0, 0.2, 0.0]], [], hairpin, [])
+    _, hinted = build_state([[2.0, 0.2, 0.0]], [], hairpin, [], s_hint=2.1)
+    assert free == pytest.approx(5.0 + 0.3 + 3.0) and hinted == pytest.approx(2.0)
+
+
+def test_check_state_range_reaches_every_valid_human_row():
+    s = a_state()
+    far = 2 * POSITION_LIMIT
+    for n in (5, T):                                                  # longer than 2, and the full history
+        humans = np.zeros((1, T, 2), np.float32)
+        humans[0, n - 1, 0] = far
+        with pytest.raises(ValueError, match=r"^state humans\[0\] reach"):
+            check_state_range(with_(s, humans=humans, human_len=np.array([n])))
+    many = np.zeros((T + 2, T, 2), np.float32)                        # more humans than history steps
+    many[T + 1, 0, 1] = far
+    with pytest.raises(ValueError, match=rf"^state humans\[{T + 1}\] reach"):
+        check_state_range(with_(s, humans=many, human_len=np.ones(T + 2, np.int64)))
+    heading = s.path.copy()
+    heading[2, 2] = np.nan
+    with pytest.raises(ValueError, match="^state path headings contain NaN or inf$"):
+        check_state_range(with_(s, path=heading))
+    edge = s.path.astype(np.float64)
+    edge[0, 0] = POSITION_LIMIT * (1 + 1e-6)                          # exactly the tolerance: not beyond
+    check_state_range(with_(s, path=edge))
+
+
+def test_collate_makes_int64_lengths_from_any_integer():
+    a = with_(a_state(1), robot_len=np.int32(2), command_len=np.int32(1))
+    out = collate_arrays([a, a_state(1)])
+    assert out["robot_len"].dtype == np.int64 and out["command_len"].dtype == np.int64
+    assert out["robot_len"].tolist() == [2, 2] and out["command_len"].tolist() == [1, 1]
+
+
+def test_a_batch_moves_and_flips_on_its_device():
+    batch = collate_states([a_state(1), a_state(2)])
+    bev = torch.zeros(2, 1, 3, 4)
+    batch = StateBatch(*(getattr(batch, f) for f in ("path", "robot_history", "robot_len", "command_history",
+                                                     "command_len", "humans", "human_len")), bev=bev)
+    meta = batch.to("meta")                                           # a device of its own, without data
+    assert {getattr(meta, f).device.type for f in ("path", "robot_history", "robot_len", "command_history",
+                                                   "command_len", "humans", "human_len", "bev")} == {"meta"}
+    flipped = meta.flipped(torch.tensor([True, False], device="meta"))   # no tensor left on the CPU
+    assert flipped.path.device.type == "meta" and flipped.bev.device.type == "meta"
