@@ -11,6 +11,10 @@ sys.path.insert(0, str(Path(__file__).parent))  # test helpers (synthetic.py)
 @pytest.fixture(autouse=True)
 def _seed_everything():
     torch.manual_seed(0)
+    # One torch thread for every test, whatever an earlier test's code set (a command run
+    # in-process may set its own count): two OpenMP threads on a loaded 2-core machine wait for
+    # each other at every op, and the rest of the run crawls.
+    torch.set_num_threads(1)
     yield
 
 

@@ -158,7 +158,8 @@ def test_train_detector_init_refuses_an_unsafe_checkpoint_in_one_line(tmp_path, 
     """`train-detector --init` with a pickle: exit 2 and one line, before any frame is made."""
     from ratatouille.cli import main
     evil = _evil_pth(tmp_path / "evil.pth")
-    code = main(["train-detector", "--out", str(tmp_path / "out"), "--init", str(evil), "--no-progress"])
+    code = main(["train-detector", "--out", str(tmp_path / "out"), "--init", str(evil), "--no-progress",
+                 "--threads", "1"])
     assert code == 2
     errors = [r.getMessage() for r in caplog.records if r.levelname == "ERROR"]
     assert len(errors) == 1, errors
