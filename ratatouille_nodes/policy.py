@@ -238,13 +238,13 @@ class PolicyNode(Node):
             self._stop("nan", "model output contains NaN or inf")
             return
         decision = self.shield.decide(probs, modes, state)
-        self._publish_shield(msg.header, decision)
         chunk = decision.chunk
         v, omega = self.executor_.step(chunk, stamp=stamp)
         c = self.policy.config
         v = float(np.clip(v, 0.0, c.v_max))
         omega = float(np.clip(omega, -c.omega_max, c.omega_max))
-        self._publish(v, omega)
+        self._publish(v, omega)              # the command first: the rest is for observers
+        self._publish_shield(msg.header, decision)
         self.last_good_stamp = stamp
         if self.stopped:
             self.get_logger().info("fresh state: driving")
