@@ -274,12 +274,28 @@ def test_state_node_bag_extracts_to_its_published_states():
     assert 0 < res.unverifiable_states <= 12
     assert res.recorded_states >= 90
     assert res.matched_states == res.recorded_states
+    # By hand: a state is verifiable from the latest first message of the inputs plus its 9 ticks of
+    # history and the longest timeout; every published state falls on a tick.
+    from ratatouille.bags.extract import read_inputs, resolve_topics
+    from ratatouille.core.messages import stamp_seconds
+    cfg = unpredicted.with_topics(resolve_topics(DATA_BAG, unpredicted))
+    data = read_inputs(DATA_BAG, cfg)
+    a = cfg.assembler
+    start = max(data[t][0][0] for t in (cfg.pose_topic, cfg.tracks_topic, cfg.command_topic, cfg.path_topic))
+    verifiable = start + (a.state.history_steps - 1) * a.state.dt + max(a.pose_timeout, a.tracks_timeout,
+                                                                         a.command_timeout)
+    stamps = [stamp_seconds(m.header.stamp) for _, m in data[cfg.state_topic]]
+    assert res.unverifiable_states == sum(s < verifiable for s in stamps)
+    assert res.recorded_states == sum(s >= verifiable for s in stamps)
+    # A few of them needed another arrival order of the messages within the tie window than the default.
+    assert res.disambiguated == 3
     assert res.samples >= 30 and 0 < res.expert_samples < res.samples
     # The default (today's state node) moves the humans to each tick and nothing else: the same
     # samples, actions and robot, path and command histories; humans moved by at most their
     # speed times their age (the simulator's people walk under 1.5 m/s, tracks under 0.15 s old).
     now = extract_bag(DATA_BAG)
     assert now.samples == res.samples and now.recorded_states == res.recorded_states
+    assert now.matched_states < now.recorded_states       # the bag's node did not predict: states with people differ
     moved = []
     for a, b in zip(res.episodes, now.episodes):
         np.testing.assert_array_equal(a.times, b.times)

@@ -193,3 +193,86 @@ def test_resolve_topics_requires_tracks_only_when_the_assembler_does(bag, tmp_pa
     from ratatouille.core.state_assembly import AssemblerConfig
     relaxed = ExtractConfig(assembler=AssemblerConfig(require_tracks=False))
     assert resolve_topics(no_tracks, relaxed).topics["pose"] == "/vtr/odometry"
+
+
+# ---------------------------------------------------------------- drives with a timing of their own
+def drive_bag(path, seconds=8.0, keep_pose=lambda k: True, keep_cmd=lambda t: True, ns=0):
+    """A drive along a straight path, pose 20 Hz (received 3 ms after its stamp), executed command and
+    mux status 20 Hz (2 ms), tracks 10 Hz; ``ns`` nanoseconds added to every stamp (a real clock)."""
+    Path_, PoseStamped = T("nav_msgs/msg/Path"), T("geometry_msgs/msg/PoseStamped")
+    Pose, Point, Quat = T("geometry_msgs/msg/Pose"), T("geometry_msgs/msg/Point"), T("geometry_msgs/msg/Quaternion")
+    Twist, V3 = T("geometry_msgs/msg/Twist"), T("geometry_msgs/msg/Vector3")
+    TS, Status = T("geometry_msgs/msg/TwistStamped"), T("ratatouille_msgs/msg/MuxStatus")
+    TH, THA = T("ratatouille_msgs/msg/TrackedHuman"), T("ratatouille_msgs/msg/TrackedHumanArray")
+    Header = T("std_msgs/msg/Header")
+
+    def hdr(t, frame):
+        sec = int(t)
+        return Header(stamp=T("builtin_interfaces/msg/Time")(sec=sec, nanosec=int(round((t - sec) * 1e9)) + ns),
+                      frame_id=frame)
+
+    pts = [PoseStamped(header=hdr(0.0, "world"), pose=Pose(position=Point(x=0.2 * i, y=0.0, z=0.0),
+                                                            orientation=Quat(x=0.0, y=0.0, z=0.0, w=1.0)))
+           for i in range(80)]
+    with BagWriter(path, TOPICS, flush_period=1e9) as w:
+        w.write("/vtr/loc_path", int(0.01e9), ser(Path_(header=hdr(0.0, "world"), poses=pts), "nav_msgs/msg/Path"))
+        for k in range(1, int(seconds / 0.05)):
+            t = round(0.05 * k, 2)
+            rt = int(round(t * 1e9)) + ns
+            if keep_pose(k):
+                w.write("/vtr/odometry", rt + 3_000_000, odom_ns(t, 0.4 * t, ns))
+            if keep_cmd(t):
+                tw = Twist(linear=V3(x=0.5, y=0.0, z=0.0), angular=V3(x=0.0, y=0.0, z=0.1))
+                w.write("platform/cmd_vel", rt + 2_000_000,
+                        ser(TS(header=hdr(t, "base_link"), twist=tw), "geometry_msgs/msg/TwistStamped"))
+                w.write("/ratatouille/mux/status", rt + 2_000_000, ser(Status(
+                    header=hdr(t, "base_link"), active_source="autonomous", expert_override=False, estop=False,
+                    reason="", command=tw), "ratatouille_msgs/msg/MuxStatus"))
+            if k % 2 == 0:
+                w.write("/ratatouille/tracks", rt + 4_000_000, ser(THA(header=hdr(t, "world"), humans=[
+                    TH(id=7, position=Point(x=0.4 * t + 3.0, y=1.0, z=0.0), velocity=V3(x=0.0, y=0.0, z=0.0),
+                       age=1.0)]), "ratatouille_msgs/msg/TrackedHumanArray"))
+    return path
+
+
+def odom_ns(t, x, ns):
+    Pose, Point, Quat = T("geometry_msgs/msg/Pose"), T("geometry_msgs/msg/Point"), T("geometry_msgs/msg/Quaternion")
+    PWC, TWC = T("geometry_msgs/msg/PoseWithCovariance"), T("geometry_msgs/msg/TwistWithCovariance")
+    Twist, V3 = T("geometry_msgs/msg/Twist"), T("geometry_msgs/msg/Vector3")
+    sec = int(t)
+    st = T("builtin_interfaces/msg/Time")(sec=sec, nanosec=int(round((t - sec) * 1e9)) + ns)
+    msg = T("nav_msgs/msg/Odometry")(
+        header=T("std_msgs/msg/Header")(stamp=st, frame_id="world"), child_frame_id="base_link",
+        pose=PWC(pose=Pose(position=Point(x=x, y=0.0, z=0.0), orientation=Quat(x=0.0, y=0.0, z=0.0, w=1.0)),
+                 covariance=np.zeros(36)),
+        twist=TWC(twist=Twist(linear=V3(x=0.0, y=0.0, z=0.0), angular=V3(x=0.0, y=0.0, z=0.0)),
+                  covariance=np.zeros(36)))
+    return ser(msg, "nav_msgs/msg/Odometry")
+
+
+def test_states_are_counted_per_tick(tmp_path):
+    # The first tick (at the first pose, 0.053 s) comes before the first tracks message (0.104 s): no
+    # state there (tracks are required); every later tick has fresh inputs.
+    res = extract_bag(drive_bag(tmp_path / "d"))
+    assert res.ticks == len(np.arange(0.053, 7.954 + 1e-9, 0.25)) and res.states == res.ticks - 1
+
+
+def test_an_arrival_just_after_a_tick_counts_for_the_next_one(tmp_path):
+    # Only the poses received in the tie window after each tick (ticks run every 0.25 s from the first
+    # pose, 0.053 s, and the poses kept arrive exactly then): each reaches the node after its tick,
+    # so the next tick uses it. Dropping such arrivals would leave every tick without a pose.
+    res = extract_bag(drive_bag(tmp_path / "d", keep_pose=lambda k: k % 5 == 1))
+    assert res.states == res.ticks - 1 and res.samples > 20
+
+
+def test_a_gap_in_executed_commands_splits_the_episode(tmp_path):
+    whole = extract_bag(drive_bag(tmp_path / "whole"))
+    # 1 s without a command (twice the command timeout) in the middle of the drive.
+    cut = extract_bag(drive_bag(tmp_path / "cut", keep_cmd=lambda t: not 3.0 <= t < 4.0))
+    assert len(whole.episodes) == 1 and len(cut.episodes) == 2
+    assert cut.samples < whole.samples
+
+
+def test_status_and_ticks_are_matched_to_the_nanosecond(tmp_path):
+    res = extract_bag(drive_bag(tmp_path / "ns", ns=123))
+    assert res.samples == extract_bag(drive_bag(tmp_path / "plain")).samples > 20
