@@ -48,7 +48,9 @@ EQUIVALENTS = ROOT / "scripts" / "mutation_equivalents.yaml"
 MODULES = {
     "mux": ("src/ratatouille/runtime/mux.py", ["test/test_mux.py"]),
     "chunk_execution": ("src/ratatouille/core/chunk_execution.py", ["test/test_chunk_execution.py"]),
-    "state": ("src/ratatouille/core/state.py", ["test/test_state.py", "test/test_train_loop.py", "test/test_train.py"]),
+    # The trainer's end-to-end runs (test_train.py, minutes) are train's; state keeps its flip test.
+    "state": ("src/ratatouille/core/state.py", ["test/test_state.py", "test/test_train_loop.py",
+                                                "test/test_train.py::test_flip_batch_mirrors_state_and_target_together"]),
     "state_assembly": ("src/ratatouille/core/state_assembly.py", ["test/test_state_assembly.py"]),
     "extract": ("src/ratatouille/bags/extract.py", ["test/test_extract_rules.py", "test/test_extract_bag_io.py",
                                                     "test/test_bags.py"]),
