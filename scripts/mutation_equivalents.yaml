@@ -102,3 +102,49 @@ mux:
   ratatouille.runtime.mux.xǁOverrideMuxǁjoy__mutmut_77:
     mutant: self._seq += 2
     why: the input counter is only compared with itself (seq > the counter at the last release); any strictly increasing step orders inputs and releases the same
+extract:
+  ratatouille.bags.extract.x__episodes__mutmut_4:
+    mutant: 'while cur and np.abs(cur[0][0].robot_history[:cur[0][0].robot_len]).max(initial=None) < 1e-3:'
+    why: the slice holds robot_len >= 1 rows (every state has its current position), so max() needs no initial value and returns the same
+  ratatouille.bags.extract.x__episodes__mutmut_11:
+    mutant: 'while cur and np.abs(cur[0][0].robot_history[:cur[0][0].robot_len]).max(initial=0.0) <= 1e-3:'
+    why: 'robot histories are float32 (build_state) and NumPy compares float32 with the float 1e-3 in float64, where no float32 equals 1e-3: < and <= agree'
+  ratatouille.bags.extract.x__events__mutmut_19:
+    mutant: pts = np.array([[p.pose.position.x, p.pose.position.y] for p in m.poses], dtype=None)
+    why: 'path points are the float64 fields of geometry_msgs/Point, from which NumPy infers float64 anyway (an empty path: float64 too)'
+  ratatouille.bags.extract.x__events__mutmut_21:
+    mutant: pts = np.array([[p.pose.position.x, p.pose.position.y] for p in m.poses], )
+    why: 'path points are the float64 fields of geometry_msgs/Point, from which NumPy infers float64 anyway (an empty path: float64 too)'
+  ratatouille.bags.extract.x__events__mutmut_23:
+    mutant: ev.append((t, 1, "path", pts.reshape(-1, 2)))
+    why: the sort is stable and the paths are appended first, so a path still precedes any other event at the same bag time
+  ratatouille.bags.extract.x__events__mutmut_31:
+    mutant: ev.append((t, 0, "path", pts.reshape(-2, 2)))
+    why: 'NumPy 1.26 (pinned) takes any negative size in reshape as the unknown one: reshape(-2, 2) is reshape(-1, 2)'
+  ratatouille.bags.extract.x__events__mutmut_67:
+    mutant: 'ev.append((t, 2, kind, (s, *tracks_of_msg(m))))     # positions, velocities'
+    why: a different priority only reorders events of different kinds received at the same bag time, and the replay feeds each kind into its own input (the last command only from commands), so every tick sees the same inputs
+  ratatouille.bags.extract.x__events__mutmut_73:
+    mutant: ev.append((t, 2, "command", (t, *twist_values(m), t if stamp is None else stamp)))
+    why: a different priority only reorders events of different kinds received at the same bag time, and the replay feeds each kind into its own input (the last command only from commands), so every tick sees the same inputs
+  ratatouille.bags.extract.x__tick__mutmut_47:
+    mutant: best, best_score = None, -2
+    why: agreement() is never negative, so the first option tried beats -2 exactly as it beats -1
+  ratatouille.bags.extract.x__tick__mutmut_73:
+    mutant: 'if score == 5:'
+    why: 'without the early return the loop keeps the first option with the highest score (a later equal score does not replace it), which is the first score-4 option it would have returned: the same result, later'
+  ratatouille.bags.extract.x_extract_bag__mutmut_29:
+    mutant: raise BagError(None)
+    why: 'unreachable: resolve_topics requires the command role with messages, and every command message is an event, so events is never empty'
+  ratatouille.bags.extract.xǁ_Replayǁ__init____mutmut_5:
+    mutant: self.path_id = 1
+    why: 'path_id is only compared for equality between ticks (nxt_path == path_id): another starting value changes no comparison'
+  ratatouille.bags.extract.xǁ_Replayǁapply__mutmut_6:
+    mutant: self.path_id -= 1
+    why: 'path_id is only compared for equality between ticks: stepping down instead of up still gives each path message its own id'
+  ratatouille.bags.extract.xǁ_Replayǁapply__mutmut_7:
+    mutant: self.path_id += 2
+    why: 'path_id is only compared for equality between ticks: a step of 2 still gives each path message its own id'
+  ratatouille.bags.extract.xǁ_Replayǁclone__mutmut_7:
+    mutant: 'return copy.deepcopy(self, memo={} if (path is None) and False else {id(path): path})'
+    why: the memo maps the path to itself whenever there is one, as before; with no path it maps None to None, which deepcopy returns as itself anyway
