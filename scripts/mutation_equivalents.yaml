@@ -148,3 +148,97 @@ extract:
   ratatouille.bags.extract.xǁ_Replayǁclone__mutmut_7:
     mutant: 'return copy.deepcopy(self, memo={} if (path is None) and False else {id(path): path})'
     why: the memo maps the path to itself whenever there is one, as before; with no path it maps None to None, which deepcopy returns as itself anyway
+state:
+  ratatouille.core.state.x__largest__mutmut_4:
+    mutant: a = np.abs(np.asarray(arr, dtype=None))
+    why: 'the arrays are float (float32 states, float64 inputs): abs and max of a float32 array give the value its float64 copy gives'
+  ratatouille.core.state.x__largest__mutmut_6:
+    mutant: a = np.abs(np.asarray(arr, ))
+    why: 'the arrays are float (float32 states, float64 inputs): abs and max of a float32 array give the value its float64 copy gives'
+  ratatouille.core.state.x__largest__mutmut_10:
+    mutant: return float(a.max()) if a.size else 1.0
+    why: the only empty arrays it gets are a command history of length 0 or no commands at all, compared with the 100 m/s or rad/s limit, which 1.0 does not exceed
+  ratatouille.core.state.x_build_state__mutmut_12:
+    mutant: poses = np.asarray(robot_poses, dtype=np.float64).reshape(-2, 3)
+    why: 'NumPy 1.26 (pinned) takes any negative size in reshape as the unknown one: reshape(-2, 3) is reshape(-1, 3)'
+  ratatouille.core.state.x_build_state__mutmut_65:
+    mutant: cmds = np.asarray(commands, dtype=None).reshape(-1, 2)
+    why: the commands end in the float32 command history either way, with the same values; the finiteness and limit checks read the same numbers
+  ratatouille.core.state.x_build_state__mutmut_67:
+    mutant: cmds = np.asarray(commands, ).reshape(-1, 2)
+    why: the commands end in the float32 command history either way, with the same values; the finiteness and limit checks read the same numbers
+  ratatouille.core.state.x_build_state__mutmut_69:
+    mutant: cmds = np.asarray(commands, dtype=np.float64).reshape(-2, 2)
+    why: 'NumPy 1.26 (pinned) takes any negative size in reshape as the unknown one: reshape(-2, 2) is reshape(-1, 2)'
+  ratatouille.core.state.x_build_state__mutmut_94:
+    mutant: track = np.asarray(track, dtype=None).reshape(-1, 2)
+    why: world_to_robot converts the points to float64 itself, and the finiteness and world checks read the same numbers
+  ratatouille.core.state.x_build_state__mutmut_96:
+    mutant: track = np.asarray(track, ).reshape(-1, 2)
+    why: world_to_robot converts the points to float64 itself, and the finiteness and world checks read the same numbers
+  ratatouille.core.state.x_build_state__mutmut_98:
+    mutant: track = np.asarray(track, dtype=np.float64).reshape(-2, 2)
+    why: 'NumPy 1.26 (pinned) takes any negative size in reshape as the unknown one: reshape(-2, 2) is reshape(-1, 2)'
+  ratatouille.core.state.x_build_state__mutmut_132:
+    mutant: humans = np.stack(rows) if rows else np.zeros((0, t, 2), dtype=None)
+    why: 'the empty array is converted with astype(np.float32) when the state is made: the same empty float32 array'
+  ratatouille.core.state.x_build_state__mutmut_134:
+    mutant: humans = np.stack(rows) if rows else np.zeros((0, t, 2), )
+    why: 'the empty array is converted with astype(np.float32) when the state is made: the same empty float32 array'
+  ratatouille.core.state.x_check_state_range__mutmut_32:
+    mutant: 'for i, n in enumerate(np.asarray(state.human_len)[: state.humans.shape[0]]) if 0 <= n <= t]'
+    why: 'a human of length 0 adds the empty slice humans[i, :0], which is finite and has largest value 0: no check changes'
+  ratatouille.core.state.x_check_state_range__mutmut_48:
+    mutant: for name, arr in (("XXpathXX", state.path), ("robot_history", state.robot_history),
+    why: 'unreachable name: a non-finite path value is reported first by the ''path positions'' or ''path headings'' check, which together cover every column'
+  ratatouille.core.state.x_check_state_range__mutmut_49:
+    mutant: for name, arr in (("PATH", state.path), ("robot_history", state.robot_history),
+    why: 'unreachable name: a non-finite path value is reported first by the ''path positions'' or ''path headings'' check, which together cover every column'
+  ratatouille.core.state.x_flip_action__mutmut_5:
+    mutant: out = np.array(action, )
+    why: np.array copies by default (copy=True)
+  ratatouille.core.state.x_flip_action__mutmut_8:
+    mutant: out[..., 1] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.x_flip_state__mutmut_3:
+    mutant: path[:, 1] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.x_flip_state__mutmut_8:
+    mutant: path[:, 3] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.x_flip_state__mutmut_14:
+    mutant: robot[:, 1] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.x_flip_state__mutmut_20:
+    mutant: cmds[:, 1] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.x_flip_state__mutmut_26:
+    mutant: humans[..., 1] /= -1.0
+    why: x / -1.0 is exactly -x in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_4:
+    mutant: sign = torch.ones(b, dtype=None, device=self.path.device)
+    why: the sign is +-1, exact in any float dtype, so the in-place products are the same whatever the sign's dtype
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_7:
+    mutant: sign = torch.ones(b, device=self.path.device)
+    why: the sign is +-1, exact in any float dtype, so the in-place products are the same whatever the sign's dtype
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_23:
+    mutant: path[..., 1] /= sign[:, None]
+    why: the sign is +-1 and x / s is exactly x * s for s = +-1 in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_26:
+    mutant: path[..., 3] /= sign[:, None]
+    why: the sign is +-1 and x / s is exactly x * s for s = +-1 in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_30:
+    mutant: robot[..., 1] /= sign[:, None]
+    why: the sign is +-1 and x / s is exactly x * s for s = +-1 in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_34:
+    mutant: cmds[..., 1] /= sign[:, None]
+    why: the sign is +-1 and x / s is exactly x * s for s = +-1 in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_38:
+    mutant: humans[..., 1] /= sign[:, None, None]
+    why: the sign is +-1 and x / s is exactly x * s for s = +-1 in IEEE 754 arithmetic
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_51:
+    mutant: mirror = (sign <= 0).view(-1, 1, 1, 1)
+    why: 'the sign is +-1: sign <= 0 and sign < 0 select the same rows'
+  ratatouille.core.state.xǁStateBatchǁflipped__mutmut_52:
+    mutant: mirror = (sign < 1).view(-1, 1, 1, 1)
+    why: 'the sign is +-1: sign < 1 and sign < 0 select the same rows'

@@ -409,8 +409,8 @@ def test_check_state_range_reaches_every_valid_human_row():
 
 
 def test_collate_makes_int64_lengths_from_any_integer():
-    a = with_(a_state(1), robot_len=np.int32(2), command_len=np.int32(1))
-    out = collate_arrays([a, a_state(1)])
+    a = with_(a_state(1), robot_len=np.int32(2), command_len=np.int32(1))   # as a message's int32 fields
+    out = collate_arrays([a, a])
     assert out["robot_len"].dtype == np.int64 and out["command_len"].dtype == np.int64
     assert out["robot_len"].tolist() == [2, 2] and out["command_len"].tolist() == [1, 1]
 
