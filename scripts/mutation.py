@@ -77,9 +77,9 @@ def prepare(name: str, module: str, tests: list[str]) -> Path:
         f.write(f"source_paths = [{json.dumps(module)}]\n")
         f.write(f"pytest_add_cli_args_test_selection = {json.dumps(tests)}\n")
         f.write('pytest_add_cli_args = ["-p", "no:cacheprovider", "-x", "-q"]\n')
-        # A mutant that loops forever is stopped after 6x its tests' CPU time (mutmut's default, 30x,
+        # A mutant that loops forever is stopped after 2x its tests' CPU time (mutmut's default, 30x,
         # spends hours on the trainer's minutes-long tests); it counts as "other", neither killed nor survived.
-        f.write("timeout_multiplier = 3.0\n")
+        f.write("timeout_multiplier = 1.0\n")
         f.write('also_copy = ["test", "src/ratatouille", "models", "params", "msg_defs"]\n')
     return work
 
