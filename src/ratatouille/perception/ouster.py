@@ -114,6 +114,7 @@ class OusterMetadata:
     beam_to_lidar: np.ndarray
     lidar_to_sensor: np.ndarray = field(default_factory=lambda: DEFAULT_LIDAR_TO_SENSOR.copy())
     lidar_mode: str = ""
+    prod_line: str = ""
 
     @property
     def height(self) -> int:
@@ -186,7 +187,10 @@ class OusterMetadata:
             raise MetadataError(f"columns_per_frame {columns!r} disagrees with lidar_mode {mode!r}")
         l2s = (array("lidar_to_sensor_transform", (4, 4)) if _find(d, "lidar_to_sensor_transform") is not None
                else DEFAULT_LIDAR_TO_SENSOR.copy())
-        return cls(alt, az, shift, width, b2l, l2s, mode)
+        prod = _find(d, "prod_line")
+        if prod is None and isinstance(d.get("sensor_info"), dict):
+            prod = d["sensor_info"].get("prod_line")
+        return cls(alt, az, shift, width, b2l, l2s, mode, str(prod or ""))
 
     def to_json(self) -> str:
         """The metadata as ouster-ros publishes it (flat keys; transforms row-major, 16 numbers)."""
@@ -197,20 +201,48 @@ class OusterMetadata:
             "pixel_shift_by_row": [int(s) for s in self.pixel_shift_by_row],
             "beam_to_lidar_transform": [float(a) for a in self.beam_to_lidar.ravel()],
             "lidar_to_sensor_transform": [float(a) for a in self.lidar_to_sensor.ravel()],
-            "prod_line": "OS-0-128",
+            "prod_line": self.prod_line or "OS-0-128",
         })
 
 
-def synthetic_os0_128(width: int = 1024, beams: int = 128) -> OusterMetadata:
-    """Plausible OS0-128 intrinsics: altitudes evenly over +-45 degrees, four staggered azimuth
-    columns (+-4.2 and +-1.4 degrees, as on the real sensor), consistent pixel shifts."""
-    alt = np.linspace(45.0, -45.0, beams)
-    az = np.tile([4.2, 1.4, -1.4, -4.2], beams // 4 + 1)[:beams]
+#: Beam geometry of the synthetic sensors, read off real units' metadata (rounded to 0.1 degree):
+#: the altitude span (top, bottom beam, degrees), the four staggered beam azimuth offsets (degrees,
+#: repeating down the rows) at the horizon and at the top and bottom of the span (in between they
+#: follow the square of the altitude, as on the real OS0-128, whose wide-angle optics spread the
+#: offsets from +-8.4 / +-2.8 degrees at the horizon to about +-10.8 / +-3.6 at +-45 degrees; the
+#: OS1-128's hardly vary), and the beam-origin radius (mm). OS0-128 altitudes are kept evenly over
+#: +-45 degrees (real units: +45.2 / -46.1).
+SENSOR_BEAMS = {
+    "OS-0-128": {"altitude": (45.0, -45.0), "azimuth_horizon": (8.4, 2.8, -2.8, -8.4),
+                 "azimuth_edge": (10.8, 3.6, -3.6, -10.8), "beam_origin_mm": 27.67},
+    "OS-1-128": {"altitude": (21.2, -21.4), "azimuth_horizon": (4.2, 1.4, -1.4, -4.2),
+                 "azimuth_edge": (4.2, 1.4, -1.4, -4.2), "beam_origin_mm": 16.72},
+}
+
+
+def synthetic_ouster(prod_line: str = "OS-0-128", width: int = 1024, beams: int = 128) -> OusterMetadata:
+    """Plausible intrinsics of ``prod_line`` (:data:`SENSOR_BEAMS`) in ``width`` columns: altitudes
+    evenly over the sensor's span, the four staggered azimuth columns, and the pixel shifts that
+    compensate them (as real firmware 3.x sets them: ``round(azimuth / 360 * width)``)."""
+    if prod_line not in SENSOR_BEAMS:
+        raise ValueError(f"no synthetic beam geometry for {prod_line!r}; known: {', '.join(SENSOR_BEAMS)}")
+    parse_lidar_mode(f"{width}x10")
+    spec = SENSOR_BEAMS[prod_line]
+    alt = np.linspace(spec["altitude"][0], spec["altitude"][1], beams)
+    col = np.arange(beams) % 4
+    mid, edge = np.asarray(spec["azimuth_horizon"])[col], np.asarray(spec["azimuth_edge"])[col]
+    az = np.round(mid + (edge - mid) * (alt / np.abs(alt).max()) ** 2, 2)
     # A shift that compensates each beam's azimuth offset makes destaggered columns one azimuth.
     shift = np.round(az / 360.0 * width).astype(np.int64)
     b2l = np.eye(4)
-    b2l[0, 3] = 27.67            # mm: beam origin radius
-    return OusterMetadata(alt, az, shift, width, b2l, DEFAULT_LIDAR_TO_SENSOR.copy(), f"{width}x10")
+    b2l[0, 3] = spec["beam_origin_mm"]
+    return OusterMetadata(alt, az, shift, width, b2l, DEFAULT_LIDAR_TO_SENSOR.copy(), f"{width}x10", prod_line)
+
+
+def synthetic_os0_128(width: int = 1024, beams: int = 128) -> OusterMetadata:
+    """The synthetic OS0-128 (:func:`synthetic_ouster`): +-45 degrees, beam azimuth offsets as on
+    real units (+-10.8 / +-3.6 degrees at the edges of the span, +-8.4 / +-2.8 at the horizon)."""
+    return synthetic_ouster("OS-0-128", width, beams)
 
 
 class Projection:

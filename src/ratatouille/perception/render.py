@@ -233,10 +233,21 @@ class Renderer:
 
     def render(self, scene: Scene, rng: np.random.Generator) -> Frame:
         """Ray-cast ``scene``; ``rng`` draws the sensor noise."""
+        t_best, albedo, owner = self.trace(scene)
+        return self._sense(t_best, albedo, owner, scene, rng)
+
+    def trace(self, scene: Scene, ground: bool = True):
+        """Noise-free hits of every pixel: (distance along the ray from the beam origin (inf: none),
+        albedo, owner (person index, -1 for anything else)), each (H, W). ``ground=False`` leaves
+        the ground plane out (compositing into real scans, which have their own)."""
         h, w = self.meta.height, self.meta.width
         o, d = self.o, self.d
         owner = np.full((h, w), -1, dtype=np.int32)
         gz = np.float32(self.ground_z)
+        if not ground:
+            t_best = np.full((h, w), np.inf, dtype=np.float32)
+            albedo = np.zeros((h, w), dtype=np.float32)
+            return self._objects(scene, t_best, albedo, owner)
 
         # ground plane: fixed relative to the sensor, so its hits are computed once
         if self._ground is None:
@@ -248,7 +259,11 @@ class Renderer:
                             np.where(hit, 1.0 + 0.25 * np.sin(1.7 * px) * np.sin(1.3 * py), 0.0).astype(np.float32))
         t_best = self._ground[0].copy()
         albedo = np.float32(scene.ground_albedo) * self._ground[1]
+        return self._objects(scene, t_best, albedo, owner)
 
+    def _objects(self, scene: Scene, t_best, albedo, owner):
+        o, d = self.o, self.d
+        gz = np.float32(self.ground_z)
         # walls: vertical segments
         for x0, y0, x1, y1, height, alb, period in scene.walls:
             ex, ey = np.float32(x1 - x0), np.float32(y1 - y0)
@@ -285,8 +300,7 @@ class Renderer:
             t_best[:, cols] = np.where(hit, t, tb)
             albedo[:, cols] = np.where(hit, alb, albedo[:, cols])
             owner[:, cols] = np.where(hit, int(who), owner[:, cols])
-
-        return self._sense(t_best, albedo, owner, scene, rng)
+        return t_best, albedo, owner
 
     def _sense(self, t_best, albedo, owner, scene: Scene, rng) -> Frame:
         m = self.model

@@ -15,14 +15,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from .ouster import synthetic_os0_128
+from .ouster import OusterMetadata, synthetic_ouster
 from .render import Frame, Renderer, SensorModel, random_scene, world_scene_for
 
 SEED_STRIDE = 100_000
 
 
-def make_renderer(width: int = 1024, model: SensorModel = SensorModel()) -> Renderer:
-    return Renderer(synthetic_os0_128(width), model)
+def make_renderer(width: int = 1024, model: SensorModel = SensorModel(), sensor: str = "OS-0-128",
+                  meta: OusterMetadata | None = None) -> Renderer:
+    """A renderer of the synthetic ``sensor`` (:func:`~.ouster.synthetic_ouster`) in ``width``
+    columns, or of the sensor that ``meta`` (a real unit's metadata) describes."""
+    return Renderer(meta if meta is not None else synthetic_ouster(sensor, width), model)
 
 
 def _sim_frames(seed: int, count: int, renderer: Renderer, frame_every: int = 4) -> list[Frame]:
