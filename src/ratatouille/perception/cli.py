@@ -19,6 +19,9 @@ def add_subcommand(sub) -> None:
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_train_detector)
 
+    from .eval_real import add_subcommand as add_eval_detector
+    add_eval_detector(sub)
+
 
 def _cmd_train_detector(args) -> int:
     from .train_config import DetectorTrainConfig
