@@ -131,3 +131,27 @@ def test_the_rollout_is_the_unicycle_model_step_by_step():
             want.append(unicycle_step(pose, modes[:, j, 0], modes[:, j, 1], f * DT)[:, :2])
         pose = unicycle_step(pose, modes[:, j, 0], modes[:, j, 1], DT)
     np.testing.assert_allclose(shield.rollout(modes), np.stack(want, axis=1), atol=1e-12)
+
+
+def test_the_rollout_reuses_its_last_substep_as_the_action_step():
+    """rollout takes each action's end from its last substep (tau = dt exactly): bit for bit the
+    positions of the two-call formula (unicycle_step at dt, then at every substep)."""
+    from ratatouille.core.geometry import unicycle_step
+
+    rng = np.random.default_rng(3)
+    for substeps in (1, 2, 3, 5):
+        shield = SafetyShield(ShieldConfig(substeps=substeps), dt=DT)
+        modes = np.stack([rng.uniform([-0.2, -1.5], [1.2, 1.5], (3, 2)) for _ in range(27)])
+        modes[0, :, 1] = 0.0                                 # the straight-line branch
+        modes[1, :, 1] = 1e-7
+        m, h, _ = modes.shape
+        v, w = modes[..., 0], modes[..., 1]
+        heading = np.concatenate([np.zeros((m, 1)), np.cumsum(w * DT, axis=1)[:, :-1]], axis=1)
+        at_start = np.zeros((m, h, 3))
+        at_start[..., 2] = heading
+        step = unicycle_step(at_start, v, w, DT)[..., :2]
+        start = np.cumsum(step, axis=1) - step
+        tau = np.arange(1, substeps + 1) / substeps * DT
+        sub = unicycle_step(at_start[:, :, None, :], v[..., None], w[..., None], tau)
+        want = (start[:, :, None, :] + sub[..., :2]).reshape(m, h * substeps, 2)
+        assert np.array_equal(shield.rollout(modes), want)

@@ -386,3 +386,90 @@ def test_a_huge_velocity_gives_a_refused_state_not_a_crash():
     asm.update_tracks(0.9, {5: (1.0, 1.0)}, {5: (1e300, 0.0)})
     got = asm.assemble(1.0)
     assert got.state is None and got.reason.startswith("state refused")
+
+
+# ---------------------------------------------------------------- the tick's fast paths (issue 16)
+def _random_tracks(rng, t):
+    """Tracks of every length from empty to past the history, some of them far from the origin."""
+    return [rng.normal(0.0, 10.0 ** rng.integers(0, 5), (int(rng.integers(0, 2 * t)), 2)) for _ in range(6)]
+
+
+def test_the_humans_in_one_pass_equal_the_humans_track_by_track():
+    """build_state's humans, transformed and checked in one pass, equal the track-by-track
+    builder's bit for bit, and a bad track raises the error the track-by-track builder raises."""
+    from ratatouille.core.state import _humans_in_robot_frame, _humans_one_by_one
+
+    rng = np.random.default_rng(16)
+    t = 10
+    for _ in range(200):
+        tracks = _random_tracks(rng, t)
+        pose = np.array([*rng.normal(0, 50, 2), rng.uniform(-np.pi, np.pi)])
+        fast, fast_len = _humans_in_robot_frame(tracks, pose, t)
+        slow, slow_len = _humans_one_by_one(tracks, pose, t)
+        assert fast.dtype == slow.dtype == np.float32 and fast_len.dtype == slow_len.dtype == np.int64
+        assert fast.shape == slow.shape and np.array_equal(fast, slow) and np.array_equal(fast_len, slow_len)
+    empty, empty_len = _humans_in_robot_frame([np.zeros((0, 2))], np.zeros(3), t)
+    assert empty.shape == (0, t, 2) and empty.dtype == np.float32 and empty_len.shape == (0,)
+    pose = np.zeros(3)
+    for bad in ([np.ones((3, 2)), np.array([[2e6, 0.0]]), np.array([[np.nan, 0.0]])],
+                [np.ones((3, 2)), np.array([[np.inf, 0.0]]), np.array([[2e6, 0.0]])],
+                [np.array([[np.nan, 0.0]]), np.ones(3)]):
+        with pytest.raises(ValueError) as slow_error:
+            _humans_one_by_one(bad, pose, t)
+        with pytest.raises(ValueError) as fast_error:
+            _humans_in_robot_frame(bad, pose, t)
+        assert str(fast_error.value) == str(slow_error.value)
+
+
+def test_the_whole_array_range_check_agrees_with_the_field_by_field_one():
+    """check_state_range accepts in a few whole-array operations exactly the states the
+    field-by-field rule accepts (which still names the field of every other state)."""
+    from ratatouille.core.state import (COMMAND_LIMIT, POSITION_LIMIT, StateConfig, _check_field_by_field,
+                                        _in_range, empty_state)
+
+    rng = np.random.default_rng(4)
+    t = StateConfig().history_steps
+    accepted = refused = 0
+    for k in range(600):
+        s = empty_state(StateConfig())
+        n = int(rng.integers(0, 4))
+        s.humans = rng.uniform(-1, 1, (n, t, 2)).astype(np.float32)
+        s.human_len = rng.integers(-1, t + 2, n).astype(np.int64)
+        s.robot_len, s.command_len = int(rng.integers(1, t + 1)), int(rng.integers(0, t + 1))
+        s.command_history[:] = rng.uniform(-1, 1, (t, 2))
+        field = rng.choice(["path", "robot_history", "command_history", "humans", "none"])
+        arr = getattr(s, field) if field != "none" else None
+        if arr is not None and arr.size:
+            index = tuple(int(rng.integers(0, d)) for d in arr.shape)
+            arr[index] = rng.choice([np.nan, np.inf, 2 * POSITION_LIMIT, 2 * COMMAND_LIMIT, 1.5,
+                                     POSITION_LIMIT * (1 + 5e-7)])
+        try:
+            _check_field_by_field(s)
+        except ValueError:
+            assert not _in_range(s)
+            refused += 1
+        else:
+            assert _in_range(s)
+            accepted += 1
+    assert accepted > 100 and refused > 100
+
+
+def test_predicting_every_track_at_once_equals_predicting_each():
+    from ratatouille.core.state_assembly import _predict_all, _predict_each, predict_tracks
+
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        n = int(rng.integers(1, 12))
+        positions = {int(i): rng.normal(0, 100, 2) for i in rng.choice(1000, n, replace=False)}
+        velocities = {i: rng.normal(0, 2, 2) for i in positions}
+        horizon = float(rng.uniform(-0.5, 0.5))
+        fast = _predict_all(positions, velocities, horizon)
+        slow, bad = _predict_each(positions, velocities, horizon)
+        assert fast is not None and not bad and list(fast) == list(slow)
+        assert all(np.array_equal(fast[i], slow[i]) and fast[i].dtype == slow[i].dtype for i in slow)
+    # What the one-pass rule leaves to the track-by-track one: a missing or non-finite velocity.
+    positions = {1: np.zeros(2), 2: np.ones(2)}
+    assert _predict_all(positions, {1: np.ones(2)}, 0.1) is None
+    assert _predict_all(positions, {1: np.ones(2), 2: np.array([np.nan, 0.0])}, 0.1) is None
+    out, bad, horizon = predict_tracks(positions, {1: np.ones(2), 2: np.array([np.nan, 0.0])}, 1.0, 1.2, 0.5)
+    assert bad == [2] and np.array_equal(out[2], np.ones(2)) and np.allclose(out[1], 0.2)

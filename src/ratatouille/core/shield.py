@@ -136,10 +136,12 @@ class SafetyShield:
         heading = np.concatenate([np.zeros((m, 1)), np.cumsum(w * self.dt, axis=1)[:, :-1]], axis=1)
         at_start = np.zeros((m, h, 3))
         at_start[..., 2] = heading
-        step = unicycle_step(at_start, v, w, self.dt)[..., :2]               # (M, H, 2)
-        start = np.cumsum(step, axis=1) - step                               # positions at each action's start
         tau = np.arange(1, k + 1) / k * self.dt                             # (k,) times within an action
         sub = unicycle_step(at_start[:, :, None, :], v[..., None], w[..., None], tau)   # broadcasts to (M, H, k)
+        # The last substep ends the action: tau[-1] is dt exactly (k / k * dt), so these are the
+        # numbers unicycle_step(at_start, v, w, dt) gives, without a second call.
+        step = sub[:, :, -1, :2]                                             # (M, H, 2)
+        start = np.cumsum(step, axis=1) - step                               # positions at each action's start
         return (start[:, :, None, :] + sub[..., :2]).reshape(m, h * k, 2)
 
     def clearances(self, chunks: np.ndarray, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:

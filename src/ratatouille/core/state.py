@@ -168,9 +168,39 @@ def _largest(arr: np.ndarray) -> float:
     return float(a.max()) if a.size else 0.0
 
 
+def _in_range(state: PolicyState) -> bool:
+    """True when :func:`check_state_range` would pass: every check at once, in a few whole-array
+    operations instead of two per field and per human (the state node's tick). False means
+    "look closer", not "out of range": the field-by-field checks then name the culprit."""
+    t = state.robot_history.shape[0]
+    path, robot, cmds, humans = state.path, state.robot_history, state.command_history, state.humans
+    if humans.ndim != 3 or humans.shape[1] != t:
+        return False
+    if not (np.isfinite(path).all() and np.isfinite(robot).all() and np.isfinite(cmds).all()
+            and np.isfinite(humans).all()):
+        return False
+    pos_limit = POSITION_LIMIT * (1 + 1e-6)
+    if (_largest(path[:, :2]) > pos_limit or _largest(path[:, 2:]) > 1.0 * (1 + 1e-6)
+            or _largest(robot[: state.robot_len]) > pos_limit
+            or _largest(cmds[: state.command_len]) > COMMAND_LIMIT * (1 + 1e-6)):
+        return False
+    lens = np.asarray(state.human_len)[: humans.shape[0]]
+    # The rows each human's check reads: humans[i, :int(n)] for 0 < n <= t (none for other n).
+    checked = (lens > 0) & (lens <= t)
+    rows = (np.arange(t) < lens.astype(np.int64)[:, None]) & checked[:, None]
+    return not _largest(humans[: len(lens)][rows]) > pos_limit
+
+
 def check_state_range(state: PolicyState) -> None:
     """Raise ``ValueError`` naming the first field of ``state`` outside the documented range
     (:data:`POSITION_LIMIT`, :data:`COMMAND_LIMIT`, unit headings, finite everywhere)."""
+    if not _in_range(state):
+        _check_field_by_field(state)
+
+
+def _check_field_by_field(state: PolicyState) -> None:
+    """:func:`check_state_range`'s rule, one field (and one human) at a time, in the order the
+    error names them."""
     t = state.robot_history.shape[0]
     checks = [("path positions", state.path[:, :2], POSITION_LIMIT, "m from the robot"),
               ("path headings", state.path[:, 2:], 1.0, "(cos, sin)"),
@@ -195,6 +225,55 @@ def _check_world(name: str, xy: np.ndarray) -> None:
     if big > WORLD_LIMIT:
         raise ValueError(f"{name} reach {big:.3g} m from the world origin, beyond the documented "
                          f"{WORLD_LIMIT:g} m")
+
+
+def _humans_one_by_one(tracks: Sequence[np.ndarray], pose: np.ndarray, t: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_humans_in_robot_frame`, track by track; raises naming the first bad track."""
+    rows, lens = [], []
+    for track in tracks:
+        track = np.asarray(track, dtype=np.float64).reshape(-1, 2)
+        if len(track) == 0:
+            continue
+        if not np.all(np.isfinite(track)):
+            raise ValueError("a human track contains NaN or inf")
+        _check_world("a human track's points", track)
+        h, n = _left_aligned(world_to_robot(track, pose), t)
+        rows.append(h)
+        lens.append(n)
+    humans = np.stack(rows) if rows else np.zeros((0, t, 2), dtype=np.float32)
+    return humans.astype(np.float32), np.asarray(lens, dtype=np.int64)
+
+
+def _humans_in_robot_frame(human_tracks: Sequence[np.ndarray], pose: np.ndarray,
+                           t: int) -> tuple[np.ndarray, np.ndarray]:
+    """``humans`` (N, t, 2) float32 and ``human_len`` (N,) int64 of the non-empty tracks, each in
+    the frame of ``pose`` and left aligned; ValueError for a non-finite track or one beyond
+    :data:`WORLD_LIMIT`.
+
+    Every track is checked and transformed in one whole-array pass (the transform is
+    element-wise, so each point gets exactly the value it gets alone); a check that fails hands
+    over to :func:`_humans_one_by_one`, which names the first bad track as it always has.
+    """
+    try:
+        tracks = [np.asarray(track, dtype=np.float64).reshape(-1, 2) for track in human_tracks]
+    except ValueError:                  # a malformed track: raised where the loop meets it
+        return _humans_one_by_one(human_tracks, pose, t)
+    tracks = [track for track in tracks if len(track)]
+    if not tracks:
+        return np.zeros((0, t, 2), dtype=np.float32), np.zeros(0, dtype=np.int64)
+    points = np.concatenate(tracks) if len(tracks) > 1 else tracks[0]
+    if not np.isfinite(points).all() or _largest(points) > WORLD_LIMIT:
+        return _humans_one_by_one(tracks, pose, t)
+    robot_frame = world_to_robot(points, pose)
+    humans = np.zeros((len(tracks), t, 2), dtype=np.float32)
+    lens = np.zeros(len(tracks), dtype=np.int64)
+    end = 0
+    for i, track in enumerate(tracks):
+        end += len(track)
+        n = min(len(track), t)
+        humans[i, :n] = robot_frame[end - n:end]       # the newest t points, oldest first
+        lens[i] = n
+    return humans, lens
 
 
 def build_state(
@@ -253,20 +332,8 @@ def build_state(
                          f"{COMMAND_LIMIT:g} m/s or rad/s")
     cmd_hist, cmd_len = _left_aligned(cmds, t)
 
-    rows, lens = [], []
-    for track in human_tracks:
-        track = np.asarray(track, dtype=np.float64).reshape(-1, 2)
-        if len(track) == 0:
-            continue
-        if not np.all(np.isfinite(track)):
-            raise ValueError("a human track contains NaN or inf")
-        _check_world("a human track's points", track)
-        h, n = _left_aligned(world_to_robot(track, pose), t)
-        rows.append(h)
-        lens.append(n)
-    humans = np.stack(rows) if rows else np.zeros((0, t, 2), dtype=np.float32)
-    state = PolicyState(nodes, robot_hist, robot_len, cmd_hist, cmd_len,
-                        humans.astype(np.float32), np.asarray(lens, dtype=np.int64))
+    humans, lens = _humans_in_robot_frame(human_tracks, pose, t)
+    state = PolicyState(nodes, robot_hist, robot_len, cmd_hist, cmd_len, humans, lens)
     check_state_range(state)
     return state, s
 

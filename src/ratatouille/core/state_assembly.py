@@ -108,8 +108,17 @@ def predict_tracks(positions: dict, velocities: dict | None, stamp: float, tick:
         The extrapolation applied (s), ``tick - stamp`` after clipping.
     """
     horizon = float(np.clip(tick - stamp, -max_prediction_s, max_prediction_s))
-    out, bad = {}, []
     velocities = velocities or {}
+    fast = _predict_all(positions, velocities, horizon)
+    if fast is not None:
+        return fast, [], horizon
+    out, bad = _predict_each(positions, velocities, horizon)
+    return out, bad, horizon
+
+
+def _predict_each(positions: dict, velocities: dict, horizon: float) -> tuple[dict, list[int]]:
+    """:func:`predict_tracks`'s positions and unpredicted ids, track by track."""
+    out, bad = {}, []
     for tid, xy in positions.items():
         v = velocities.get(tid)
         if v is None:
@@ -119,7 +128,24 @@ def predict_tracks(positions: dict, velocities: dict | None, stamp: float, tick:
             bad.append(tid)
         else:
             out[tid] = np.asarray(xy, dtype=np.float64) + horizon * np.asarray(v, dtype=np.float64)
-    return out, bad, horizon
+    return out, bad
+
+
+def _predict_all(positions: dict, velocities: dict, horizon: float) -> dict | None:
+    """:func:`predict_tracks`'s positions when every track has a finite (2,) velocity, in one
+    array operation (element-wise, so each track gets the numbers it gets alone); None otherwise
+    (the track-by-track rule decides)."""
+    if not positions or len(velocities) < len(positions):
+        return None
+    ids = list(positions)
+    try:
+        v = np.array([velocities[tid] for tid in ids], dtype=np.float64)
+        xy = np.array([positions[tid] for tid in ids], dtype=np.float64)
+    except (KeyError, ValueError):
+        return None
+    if v.shape != (len(ids), 2) or xy.shape != (len(ids), 2) or not np.isfinite(v).all():
+        return None
+    return dict(zip(ids, xy + horizon * v))
 
 
 @dataclass
