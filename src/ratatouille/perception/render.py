@@ -27,6 +27,13 @@ from .ouster import RANGE_UNIT_M, OusterMetadata, Projection
 
 #: Cylinder columns: x, y, radius, z0, z1, albedo, owner (person index, or -1 for clutter).
 CYL_FIELDS = 7
+#: Box columns (boxes upright, turned about z): x, y, half length, half width, z0, z1, yaw,
+#: albedo, owner, porosity (the share of rays that pass through: foliage, a bicycle's frame).
+BOX_FIELDS = 10
+#: Wall glass columns (one row per wall): sill and head height above the ground (m), the share of
+#: each texture period that is window; rays through glass pass with probability ``GLASS_PASS``.
+GLASS_FIELDS = 3
+GLASS_PASS = 0.85
 
 
 @dataclass(frozen=True)
@@ -54,6 +61,40 @@ class SensorModel:
     max_range_at_10pct: float = 22.0
     min_range: float = 0.3
     speckle: float = 0.08
+    exposure: str = "percentile99"
+    near_blind: float = 0.0
+    reflectivity_power: float = 1.0
+
+
+#: Reflectivity models (``SensorModel.exposure``). ``percentile99``: the albedo, the 99th percentile
+#: of the frame's returns mapped to 65535 (the first renderer's). ``ouster``: what ouster-ros
+#: publishes, as measured on real scans (docs/perception.md): the sensor's calibrated reflectivity
+#: (``100 x albedo`` for a diffuse target, retro-reflectors 100-255), quantised to 8 bits, times one
+#: gain per frame, clipped to 65535; the gain saturates the brightest 6.5-8.5 % of the returns in
+#: three frames out of four (a settled auto-exposure), else it sits 1.5-6x lower (one still
+#: settling, as in two of the seven real scans).
+EXPOSURES = ("percentile99", "ouster")
+
+
+def ouster_exposure(raw: np.ndarray, valid: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """8-bit calibrated reflectivity -> the 16-bit image, one gain per frame (see :data:`EXPOSURES`)."""
+    vals = raw[valid]
+    if vals.size == 0:
+        return np.zeros(raw.shape, np.uint16)
+    if rng.random() < 0.75:
+        top = np.percentile(vals, 100 - rng.uniform(6.5, 8.5))
+    else:
+        top = np.percentile(vals, 99.5) * rng.uniform(1.5, 6.0)
+    gain = 65535.0 / max(float(top), 1.0)
+    return np.clip(np.round(raw.astype(np.float64) * gain), 0, 65535).astype(np.uint16)
+
+
+def _pixel_hash(shape, key: float) -> np.ndarray:
+    """A fixed pseudo-random value in [0, 1) per pixel and ``key`` (which rays pass through a
+    porous object: the same ones every frame, so nothing flickers)."""
+    u, v = np.meshgrid(np.arange(shape[0], dtype=np.float64), np.arange(shape[1], dtype=np.float64), indexing="ij")
+    x = np.sin(u * 12.9898 + v * 78.233 + key * 37.719) * 43758.5453
+    return x - np.floor(x)
 
 
 @dataclass
@@ -69,12 +110,21 @@ class Scene:
     people : ndarray (P, 2)
         Body axis (x, y) of each person, index = the cylinders' owner.
     ground_albedo : float
+    boxes : ndarray (B, 10), optional
+        See :data:`BOX_FIELDS` (cars, furniture, signs, canopies, bicycles).
+    wall_glass : ndarray (K, 3), optional
+        See :data:`GLASS_FIELDS`; windows in the walls (a zero share: none).
+    cyl_porosity : ndarray (M,), optional
+        Share of rays passing through each cylinder (tree crowns); default none.
     """
 
     cylinders: np.ndarray
     walls: np.ndarray
     people: np.ndarray
     ground_albedo: float = 0.18
+    boxes: np.ndarray | None = None
+    wall_glass: np.ndarray | None = None
+    cyl_porosity: np.ndarray | None = None
 
 
 @dataclass
@@ -265,7 +315,8 @@ class Renderer:
         o, d = self.o, self.d
         gz = np.float32(self.ground_z)
         # walls: vertical segments
-        for x0, y0, x1, y1, height, alb, period in scene.walls:
+        glass = scene.wall_glass
+        for k, (x0, y0, x1, y1, height, alb, period) in enumerate(scene.walls):
             ex, ey = np.float32(x1 - x0), np.float32(y1 - y0)
             den = d[..., 0] * ey - d[..., 1] * ex
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -274,14 +325,52 @@ class Renderer:
             z = o[..., 2] + t * d[..., 2]
             hit = (np.abs(den) > 1e-9) & (t > 0) & (sseg >= 0) & (sseg <= 1) & (z >= gz) & (z <= gz + height) \
                 & (t < t_best)
-            t_best = np.where(hit, t, t_best)
             seg_len = math.hypot(ex, ey)
-            tex = alb * (1.0 + 0.3 * np.sign(np.sin(2 * np.pi * sseg * seg_len / period)))
+            phase = sseg * seg_len / period
+            tex = alb * (1.0 + 0.3 * np.sign(np.sin(2 * np.pi * phase)))
+            if glass is not None and glass[k, 2] > 0:
+                sill, head, share = glass[k]
+                pane = (z >= gz + sill) & (z <= gz + head) & ((phase - np.floor(phase)) < share)
+                # most rays pass through the glass (whatever is behind shows); the rest return weakly
+                hit &= ~(pane & (_pixel_hash(hit.shape, k + 0.5) < GLASS_PASS))
+                tex = np.where(pane, 0.03, tex)
+            t_best = np.where(hit, t, t_best)
             albedo = np.where(hit, tex, albedo)
             owner = np.where(hit, -1, owner)
 
+        # upright boxes turned about z, each against its column band
+        if scene.boxes is not None:
+            for k, (cx, cy, hl, hw, z0, z1, yaw, alb, who, porosity) in enumerate(scene.boxes):
+                cols = self._columns_of(cx, cy, math.hypot(hl, hw))
+                ob, db = o[:, cols], d[:, cols]
+                c, s_ = math.cos(yaw), math.sin(yaw)
+                # ray in the box frame
+                px, py = (ob[..., 0] - cx) * c + (ob[..., 1] - cy) * s_, -(ob[..., 0] - cx) * s_ + (ob[..., 1] - cy) * c
+                qx, qy = db[..., 0] * c + db[..., 1] * s_, -db[..., 0] * s_ + db[..., 1] * c
+                pz, qz = ob[..., 2] - (z0 + z1) / 2, db[..., 2]
+                hz = (z1 - z0) / 2
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    t_near = np.full(px.shape, -np.inf, np.float32)
+                    t_far = np.full(px.shape, np.inf, np.float32)
+                    for p_, q_, half in ((px, qx, hl), (py, qy, hw), (pz, qz, hz)):
+                        ta, tb_ = (-half - p_) / q_, (half - p_) / q_
+                        lo, hi = np.minimum(ta, tb_), np.maximum(ta, tb_)
+                        lo = np.where(np.abs(q_) < 1e-9, np.where(np.abs(p_) <= half, -np.inf, np.inf), lo)
+                        hi = np.where(np.abs(q_) < 1e-9, np.where(np.abs(p_) <= half, np.inf, -np.inf), hi)
+                        t_near, t_far = np.maximum(t_near, lo), np.minimum(t_far, hi)
+                tb = t_best[:, cols]
+                hit = (t_near <= t_far) & (t_near > 0) & (t_near < tb)
+                if porosity > 0:
+                    hit &= _pixel_hash(hit.shape, 100.0 + k) >= porosity
+                if not hit.any():
+                    continue
+                t_best[:, cols] = np.where(hit, t_near, tb)
+                albedo[:, cols] = np.where(hit, alb, albedo[:, cols])
+                owner[:, cols] = np.where(hit, int(who), owner[:, cols])
+
         # vertical cylinders, each against its column band only
-        for cx, cy, rad, z0, z1, alb, who in scene.cylinders:
+        porous = scene.cyl_porosity
+        for k, (cx, cy, rad, z0, z1, alb, who) in enumerate(scene.cylinders):
             cols = self._columns_of(cx, cy, rad)
             ob, db = o[:, cols], d[:, cols]
             fx, fy = ob[..., 0] - cx, ob[..., 1] - cy
@@ -295,6 +384,8 @@ class Renderer:
             z = ob[..., 2] + t * db[..., 2]
             tb = t_best[:, cols]
             hit = ok & (t > 0) & (z >= z0) & (z <= z1) & (t < tb)
+            if porous is not None and porous[k] > 0:
+                hit &= _pixel_hash(hit.shape, 200.0 + k) >= porous[k]
             if not hit.any():
                 continue
             t_best[:, cols] = np.where(hit, t, tb)
@@ -313,9 +404,22 @@ class Renderer:
         range_counts = np.where(valid, np.clip(np.round(noisy / RANGE_UNIT_M), 1, 65535), 0).astype(np.uint16)
         refl = albedo * (1.0 + m.speckle * rng.standard_normal((h, w)).astype(np.float32))
         refl = np.where(valid, np.clip(refl, 0.0, None), 0.0)
-        # auto-exposure: the 99th percentile of the returns maps to the top of the 16-bit scale
-        top = np.percentile(refl[valid], 99) if valid.any() else 1.0
-        reflec = np.clip(refl / max(top, 1e-6) * 65535.0, 0, 65535).astype(np.uint16)
+        if m.exposure == "ouster":
+            raw = np.clip(np.round(100.0 * refl ** m.reflectivity_power), 0, 255)
+            raw = np.where(valid, np.maximum(raw, 1), 0)
+            if m.near_blind > 0 and rng.random() < m.near_blind:
+                # returns too near to range (the robot's own body, a hand on the sensor) still
+                # report a bright reflectivity with range 0, as in two of the real scans
+                blind = np.isfinite(t_best) & (rng_m < m.min_range + rng.uniform(0.0, 1.0))
+                blind |= rng.random((h, w)) < rng.uniform(0.0, 0.05)
+                raw = np.where(blind & ~valid, rng.integers(100, 256, (h, w)), raw)
+            reflec = ouster_exposure(raw, valid, rng)
+        elif m.exposure == "percentile99":
+            # auto-exposure: the 99th percentile of the returns maps to the top of the 16-bit scale
+            top = np.percentile(refl[valid], 99) if valid.any() else 1.0
+            reflec = np.clip(refl / max(top, 1e-6) * 65535.0, 0, 65535).astype(np.uint16)
+        else:
+            raise ValueError(f"unknown exposure {m.exposure!r}; choose from {EXPOSURES}")
         owner = np.where(valid, owner, -1)
         boxes, who, ignore = person_boxes(owner, scene, self.meta, self.ground_z)
         return Frame(reflec, range_counts, boxes, who, ignore, np.asarray(scene.people, dtype=np.float64).reshape(-1, 2))

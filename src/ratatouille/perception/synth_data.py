@@ -20,6 +20,17 @@ from .render import Frame, Renderer, SensorModel, random_scene, world_scene_for
 
 SEED_STRIDE = 100_000
 
+#: The sensor of the realistic frames: ouster-ros's exposure of a calibrated reflectivity
+#: (render.EXPOSURES), scene albedos mapped to reflectivity as ``albedo ** 1.7`` (real materials
+#: are darker than the uniform draws: this puts the median and the 90th percentile of the 8-bit
+#: image where the real scans have them; docs/perception.md), speckle 15 %, and in a fifth of the
+#: frames bright returns without range (too near to range, as in two of the real scans).
+REALISTIC_SENSOR = SensorModel(exposure="ouster", near_blind=0.2, reflectivity_power=1.7, speckle=0.15)
+#: (product line, columns, sensor height m, share of frames) of the realistic sets: mostly the
+#: robot's OS0-128 in 1024 columns, and the other sensors and mounts of the real scans.
+REALISTIC_SENSORS = (("OS-0-128", 1024, 0.55, 0.6), ("OS-0-128", 512, 0.65, 0.1),
+                     ("OS-1-128", 1024, 0.55, 0.1), ("OS-1-128", 2048, 0.6, 0.1), ("OS-1-128", 2048, 2.1, 0.1))
+
 
 def make_renderer(width: int = 1024, model: SensorModel = SensorModel(), sensor: str = "OS-0-128",
                   meta: OusterMetadata | None = None) -> Renderer:
@@ -70,4 +81,40 @@ def make_frames(seed: int, count: int, renderer: Renderer | None = None, sim_sha
     for i in it:
         rng = np.random.default_rng(base + i)
         frames.append(renderer.render(random_scene(rng, renderer.ground_z), rng))
+    return frames
+
+
+def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_share: float = 0.2,
+                          progress: bool = False) -> list[Frame]:
+    """``count`` frames of set ``seed`` in the realistic worlds (:func:`~.clutter.realistic_scene`:
+    streets, rooms, plazas with cars, trees, signs, furniture, bicycles, groups, cyclists), seen by
+    the sensors of :data:`REALISTIC_SENSORS` with :data:`REALISTIC_SENSOR`; ``v1_share`` of them are
+    the first renderer's scenes and ``sim_share`` simulator episodes (OS0-128, 1024 columns), in
+    the same sensor model. Frames differ in width (512 / 1024 / 2048)."""
+    from dataclasses import replace
+
+    from .clutter import realistic_scene
+
+    renderers = {}
+
+    def renderer_for(prod, width, height):
+        key = (prod, width, height)
+        if key not in renderers:
+            renderers[key] = make_renderer(width, replace(REALISTIC_SENSOR, sensor_height=height), sensor=prod)
+        return renderers[key]
+
+    base = int(seed) * SEED_STRIDE
+    n_sim = int(round(count * sim_share))
+    frames = _sim_frames(base + 50_000, n_sim, renderer_for("OS-0-128", 1024, 0.55)) if n_sim else []
+    shares = np.array([s[3] for s in REALISTIC_SENSORS])
+    it = range(count - n_sim)
+    if progress:
+        from tqdm import tqdm
+        it = tqdm(it, desc="render", leave=False)
+    for i in it:
+        rng = np.random.default_rng(base + i)
+        prod, width, height, _ = REALISTIC_SENSORS[int(rng.choice(len(shares), p=shares / shares.sum()))]
+        ren = renderer_for(prod, width, height)
+        scene = random_scene(rng, ren.ground_z) if rng.random() < v1_share else realistic_scene(rng, ren.ground_z)
+        frames.append(ren.render(scene, rng))
     return frames
