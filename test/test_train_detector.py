@@ -18,3 +18,53 @@ def test_train_detector_writes_model_curves_and_metrics(tmp_path):
     assert meta["train"]["steps"] == 4 and meta["input"]["train_crop"] == 256
     summary = json.loads((out / "eval.json").read_text())
     assert summary["validation"][-1]["step"] == 4
+
+
+def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path):
+    """--world realistic, people composited into a (fixture) scan directory, one scan held out:
+    the held-out scan is never trained on and scores the stored threshold."""
+    from test_perception_eval_real import write_scan_dir
+
+    scans = write_scan_dir(tmp_path / "scans", names=("a", "b", "c"))
+    out = tmp_path / "det"
+    code = main(["train-detector", "--out", str(out), "--frames", "6", "--val-frames", "3", "--steps", "4",
+                 "--batch", "2", "--eval-every", "2", "--no-progress", "--threads", "1", "--world", "realistic",
+                 "--backgrounds", str(scans), "--val-backgrounds", "c", "--background-frames", "4",
+                 "--hard-negative-share", "0.5"])
+    assert code == 0
+    _, meta = load_checkpoint(out / "detector.pth")
+    train = meta["train"]
+    assert train["background_scans"] == ["a", "b"] and train["held_out_scans"] == ["c"]
+    assert 0.05 <= meta["threshold"] <= 0.95
+    assert "held-out real scans c" in train["threshold_choice"]["basis"]
+    assert all("real_fp_per_frame_at_0.4" in e for e in train["validation"])
+    assert len(train["hard_negatives_mined"]) == 1          # mined after the first evaluation
+
+
+def test_a_scan_both_trained_on_and_held_out_is_refused(tmp_path):
+    from test_perception_eval_real import write_scan_dir
+
+    scans = write_scan_dir(tmp_path / "scans")
+    code = main(["train-detector", "--out", str(tmp_path / "d"), "--frames", "2", "--val-frames", "1", "--steps", "1",
+                 "--no-progress", "--threads", "1", "--backgrounds", str(scans), "--background-names", "a,b",
+                 "--val-backgrounds", "b"])
+    assert code == 2
+
+
+def test_hard_negative_crops_cover_the_mined_column():
+    import numpy as np
+
+    from ratatouille.perception.render import Frame
+    from ratatouille.perception.train_config import DetectorTrainConfig
+    from ratatouille.perception.train_detector import CropSampler
+
+    frames = [Frame(np.zeros((128, 1024), np.uint16), np.zeros((128, 1024), np.uint16), np.zeros((0, 4), np.float32),
+                    np.zeros(0, np.int64), np.zeros(0, bool), np.zeros((0, 2)))]
+    frames[0].reflec[:, 700] = 65535                 # a bright column where a false positive was mined
+    sampler = CropSampler(frames, DetectorTrainConfig(batch=16, hard_negative_share=1.0), np.random.default_rng(0))
+    sampler.hotspots = {0: np.array([700])}
+    x, _ = sampler.sample()
+    assert bool((x[:, 0].amax(dim=(1, 2)) > 0).all())       # every crop holds the mined column
+    sampler.hotspots = {}
+    x, _ = sampler.sample()
+    assert bool((x[:, 0].amax(dim=(1, 2)) == 0).any())      # without mining most crops miss it

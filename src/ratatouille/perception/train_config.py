@@ -24,3 +24,10 @@ class DetectorTrainConfig:
     eval_every: int = 300
     threads: int = 2
     init: str = ""                  # start from this checkpoint's weights (fine-tuning / continuing)
+    world: str = "v1"               # synthetic frames: "v1" (random_scene) or "realistic" (clutter.py, REALISTIC_SENSOR)
+    backgrounds: str = ""           # directory of people-free real scans (real_data.py) to composite people into
+    background_names: str = ""      # comma-separated scans of it to train on (default: all but val_backgrounds)
+    val_backgrounds: str = ""       # comma-separated scans held out for the false-positive figure and threshold
+    background_frames: int = 0      # composited training frames (people pasted into the scans)
+    hard_negative_share: float = 0.3  # share of background crops centred on a mined false positive
+    target_fp: float = 0.1          # false positives per real frame the stored threshold aims at

@@ -28,9 +28,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
-from .synth_data import make_frames, make_renderer
+from .synth_data import make_frames, make_realistic_frames, make_renderer
 from .train_config import DetectorTrainConfig
 from .yolox import YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
 from .yolox.loading import load_yolox_state_dict
@@ -38,20 +39,31 @@ from .yolox.loss import yolox_loss
 
 
 class CropSampler:
-    """Random augmented crops of the training frames, with their boxes."""
+    """Random augmented crops of the training frames (any widths), with their boxes.
+
+    ``hotspots`` maps a frame index to columns where the detector fired on a people-free real
+    scan (mined hard negatives): with ``hard_negative_share`` a crop of such a frame is placed
+    over one of them.
+    """
 
     def __init__(self, frames, cfg: DetectorTrainConfig, rng: np.random.Generator):
-        self.r8 = np.stack([reflec_to_u8(f.reflec) for f in frames])
-        self.g8 = np.stack([range_to_u8(f.range) for f in frames])
+        self.r8 = [reflec_to_u8(f.reflec) for f in frames]
+        self.g8 = [range_to_u8(f.range) for f in frames]
         self.boxes = [f.boxes[~f.box_ignore] for f in frames]
         self.cfg, self.rng = cfg, rng
+        self.hotspots: dict[int, np.ndarray] = {}
 
     def sample(self):
         cfg, rng = self.cfg, self.rng
-        w, cw = self.r8.shape[2], cfg.crop
+        cw = cfg.crop
         imgs, targets = [], []
         for i in rng.integers(0, len(self.r8), cfg.batch):
-            s = int(rng.integers(w))
+            w = self.r8[i].shape[1]
+            spots = self.hotspots.get(int(i))
+            if spots is not None and len(spots) and rng.random() < cfg.hard_negative_share:
+                s = int(spots[rng.integers(len(spots))] - rng.integers(cw // 8, cw - cw // 8)) % w
+            else:
+                s = int(rng.integers(w))
             cols = (s + np.arange(cw)) % w
             r, g = self.r8[i][:, cols].astype(np.float32), self.g8[i][:, cols]
             boxes = []
@@ -118,6 +130,48 @@ def evaluate_model(model: YOLOX, frames, channels: str, max_range: float = 10.0)
     return evaluate_detections(frames, predict_frames(model, frames, channels), max_range=max_range)
 
 
+def _names(text: str) -> list[str]:
+    return [n.strip() for n in text.split(",") if n.strip()]
+
+
+def mine_hard_negatives(model: YOLOX, scans, channels: str, score: float = 0.2) -> list[np.ndarray]:
+    """Centre columns of the detections at or above ``score`` on each people-free scan."""
+    from .real_data import RealScan  # noqa: F401  (the scans' type)
+    out = []
+    for boxes, scores in predict_frames(model, scans, channels, score_threshold=score):
+        out.append(((boxes[:, 0] + boxes[:, 2]) / 2).astype(np.int64) if len(boxes) else np.zeros(0, np.int64))
+    return out
+
+
+def real_fp_scores(model: YOLOX, scans, channels: str) -> dict[str, np.ndarray]:
+    """Scores of every detection (>= 0.05) on each people-free scan: all false positives."""
+    return {s.name: sc for s, (_b, sc) in zip(scans, predict_frames(model, scans, channels, score_threshold=0.05))}
+
+
+def _background_data(cfg: DetectorTrainConfig):
+    """(training scans, validation scans, composited frames, their scan index) from --backgrounds."""
+    from .composite import Background, composite_frames
+    from .real_data import load_scans
+
+    scans = load_scans(cfg.backgrounds)
+    val_names = set(_names(cfg.val_backgrounds))
+    train_names = set(_names(cfg.background_names)) or {s.name for s in scans} - val_names
+    overlap = train_names & val_names
+    if overlap:
+        raise ValueError(f"scans both trained on and held out: {', '.join(sorted(overlap))}")
+    unknown = (train_names | val_names) - {s.name for s in scans}
+    if unknown:
+        raise ValueError(f"{cfg.backgrounds}: no scans named {', '.join(sorted(unknown))}")
+    train = [s for s in scans if s.name in train_names]
+    val = [s for s in scans if s.name in val_names]
+    frames, owner = [], []
+    if train and cfg.background_frames:
+        bgs = [Background.of(s) for s in train]
+        frames = composite_frames(bgs, cfg.background_frames, cfg.seed + 1000)
+        owner = [i % len(train) for i in range(len(frames))]
+    return train, val, frames, owner
+
+
 def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -> dict:
     """Train, evaluate and write ``out/detector.pth``, ``train.csv``, ``eval.json``, ``curves.png``."""
     from tqdm import tqdm
@@ -130,12 +184,31 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     # The --init checkpoint is checked before minutes of frame generation.
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
     t_start = time.time()
-    renderer = make_renderer(cfg.width)
-    train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
-    val_frames = make_frames(cfg.val_seed, cfg.val_frames, renderer)
+    if cfg.world == "v1":
+        renderer = make_renderer(cfg.width)
+        train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
+        val_frames = make_frames(cfg.val_seed, cfg.val_frames, renderer)
+    elif cfg.world == "realistic":
+        train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress)
+        val_frames = make_realistic_frames(cfg.val_seed, cfg.val_frames)
+    else:
+        raise ValueError(f"world must be 'v1' or 'realistic', got {cfg.world!r}")
+    bg_train, bg_val, bg_frames, bg_owner = _background_data(cfg) if cfg.backgrounds else ([], [], [], [])
+    n_synth = len(train_frames)
+    # the people-free scans themselves are training frames too (every detection on one is wrong)
+    train_frames = train_frames + bg_frames + [_scan_frame(s) for s in bg_train]
+    scan_of_frame = {n_synth + k: o for k, o in enumerate(bg_owner)}
+    scan_of_frame.update({n_synth + len(bg_frames) + k: k for k in range(len(bg_train))})
     t_data = time.time() - t_start
     sampler = CropSampler(train_frames, cfg, rng)
     n_people = int(sum((~f.box_ignore).sum() for f in train_frames))
+
+    def mine(net):
+        if not bg_train or cfg.hard_negative_share <= 0:
+            return 0
+        cols = mine_hard_negatives(net, bg_train, cfg.channels)
+        sampler.hotspots = {i: cols[k] for i, k in scan_of_frame.items()}
+        return int(sum(len(c) for c in cols))
 
     model = YOLOX(yolox_config(cfg.model, num_classes=1))
     if cfg.init:
@@ -146,6 +219,7 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / cfg.warmup) * 0.5 *
                                               (1 + math.cos(math.pi * min(s, cfg.steps) / cfg.steps)))
     rows, evals = [], []
+    mined = [mine(ema.model)] if cfg.init else []
     bar = tqdm(range(cfg.steps), desc="train-detector", disable=not progress)
     for step in bar:
         model.train()
@@ -163,9 +237,18 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
         bar.set_postfix(loss=f"{row['total']:.2f}", iou=f"{row['iou']:.2f}")
         if (step + 1) % cfg.eval_every == 0 or step + 1 == cfg.steps:
             res = evaluate_model(ema.model, val_frames, cfg.channels)
-            evals.append({"step": step + 1, "ap50": res["ap50"]})
-            bar.write(f"step {step + 1}: validation AP50 (<= 10 m) {res['ap50']:.3f}")
+            entry = {"step": step + 1, "ap50": res["ap50"]}
+            note = ""
+            if bg_val:
+                fps = real_fp_scores(ema.model, bg_val, cfg.channels)
+                entry["real_fp_per_frame_at_0.4"] = fp_per_frame(list(fps.values()), 0.4)
+                note = f", held-out real FP/frame at 0.4 {entry['real_fp_per_frame_at_0.4']:.2f}"
+            evals.append(entry)
+            bar.write(f"step {step + 1}: validation AP50 (<= 10 m) {res['ap50']:.3f}{note}")
+            if step + 1 < cfg.steps:
+                mined.append(mine(ema.model))
     train_s = time.time() - t_start
+    threshold = _choose_threshold(ema.model, cfg, bg_val or bg_train, val_frames)
 
     with open(out / "train.csv", "w", newline="") as fh:
         wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -173,13 +256,40 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
         wr.writerows(rows)
     meta = {"channels": cfg.channels, "person_class": 0, "classes": ["person"],
             "input": {"height": 128, "width": cfg.width, "train_crop": cfg.crop},
+            "threshold": threshold["threshold"],
             "train": {**asdict(cfg), "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
-                      "train_people": n_people, "validation": evals}}
+                      "train_people": n_people, "validation": evals, "threshold_choice": threshold,
+                      "background_scans": [s.name for s in bg_train], "held_out_scans": [s.name for s in bg_val],
+                      "hard_negatives_mined": mined}}
     save_checkpoint(out / "detector.pth", ema.model, meta)
-    summary = {"validation": evals, "wall_s": train_s, "data_s": t_data, "train_people": n_people}
+    summary = {"validation": evals, "wall_s": train_s, "data_s": t_data, "train_people": n_people,
+               "threshold": threshold}
     (out / "eval.json").write_text(json.dumps(summary, indent=2))
     plot_curves(rows, evals, out / "curves.png")
     return summary
+
+
+def _scan_frame(scan):
+    """A people-free scan as a training frame without labels."""
+    from .render import Frame
+    return Frame(scan.reflec, scan.range, np.zeros((0, 4), np.float32), np.zeros(0, np.int64), np.zeros(0, bool),
+                 np.zeros((0, 2)))
+
+
+def _choose_threshold(model: YOLOX, cfg: DetectorTrainConfig, scans, val_frames) -> dict:
+    """The stored score threshold: the lowest with at most ``target_fp`` false positives per
+    real frame on ``scans`` (held-out ones when given) and per synthetic validation frame; the
+    node's 0.4 without scans."""
+    if not scans:
+        return {"threshold": 0.4, "basis": "no real scans: the node's default"}
+    fps = real_fp_scores(model, scans, cfg.channels)
+    syn = [false_positive_scores(b, s, f.boxes, f.box_ignore)
+           for f, (b, s) in zip(val_frames, predict_frames(model, val_frames, cfg.channels, 0.05))]
+    t = max(choose_threshold(list(fps.values()), cfg.target_fp), choose_threshold(syn, cfg.target_fp))
+    return {"threshold": t, "basis": ("held-out" if _names(cfg.val_backgrounds) else "training") + " real scans "
+            + ", ".join(sorted(fps)) + " and the synthetic validation frames",
+            "real_fp_per_frame": fp_per_frame(list(fps.values()), t),
+            "synthetic_fp_per_frame": fp_per_frame(syn, t), "target": cfg.target_fp}
 
 
 def plot_curves(rows, evals, path: Path) -> None:
