@@ -189,3 +189,42 @@ def test_the_estimates_are_the_people_at_the_stamp():
             err_pred.append(np.linalg.norm(tr.position + 0.2 * tr.velocity - later[ids[tr.id]]))
     assert np.median(err_stamp) < 0.02 < np.median(err_step)
     assert np.median(err_pred) < 0.03
+
+
+@pytest.mark.parametrize("n", [1, 3, 5])
+def test_a_track_is_reported_after_n_consecutive_detections(n):
+    """Latency of the confirm_hits gate: a person seen every step is reported at step
+    max(N, initialization_delay + 1) - 1, i.e. N - 1 periods after the first detection."""
+    cfg = TrackerConfig(confirm_hits=n, initialization_delay=0)
+    tracker = HumanTracker(cfg)
+    first = None
+    for k in range(10):
+        out = tracker.step(k * cfg.period, np.array([[3.0, 1.0, 0.0]]), np.zeros(3))
+        if out.tracks and first is None:
+            first = k
+    assert first == n - 1
+    assert (first * cfg.period) == pytest.approx((n - 1) / cfg.rate_hz)
+
+
+def test_a_flickering_false_positive_never_becomes_a_track():
+    """Seen in two steps out of three at one place: norfair alone would confirm it, N = 3 does not."""
+    pattern = [True, True, False] * 10
+    for n, expect in ((1, True), (3, False)):
+        cfg = TrackerConfig(confirm_hits=n, initialization_delay=2)
+        tracker = HumanTracker(cfg)
+        seen = False
+        for k, on in enumerate(pattern):
+            out = tracker.step(k * cfg.period, np.array([[4.0, -1.0, 0.0]]) if on else None, np.zeros(3))
+            seen |= bool(out.tracks)
+        assert seen == expect, n
+
+
+def test_a_miss_restarts_the_count_but_not_for_a_reported_track():
+    cfg = TrackerConfig(confirm_hits=3, initialization_delay=0)
+    tracker = HumanTracker(cfg)
+    det = np.array([[2.0, 0.0, 0.0]])
+    seq = [det, det, None, det, det, det, None, det]
+    reported = [bool(tracker.step(k * cfg.period, d, np.zeros(3)).tracks) for k, d in enumerate(seq)]
+    assert reported == [False, False, False, False, False, True, True, True]
+    with pytest.raises(ValueError, match="confirm_hits"):
+        TrackerConfig(confirm_hits=0)

@@ -53,6 +53,14 @@ class TrackerConfig:
         norfair hit counter cap: a confirmed track survives about this many steps unmatched.
     initialization_delay : int
         norfair: a new track is confirmed (gets an id) after ``initialization_delay + 1`` matches.
+    confirm_hits : int
+        N: a track is reported (and so enters the policy state) only once it has been matched to
+        a detection in ``confirm_hits`` consecutive tracker steps; a miss before that (an empty
+        or coasted step) starts the count again. Once reported it stays until norfair drops it.
+        It costs ``confirm_hits - 1`` tracker periods of latency for a new person (0.2 s at the
+        default 3 and 10 Hz; docs/perception.md), and it keeps out a false positive that does
+        not come back in N frames running (not one that does: a detector firing on the same
+        clutter every frame is a track after N frames whatever N is).
     measurement_std : float
         Detection position noise (metres, per axis).
     accel_std : float
@@ -71,6 +79,7 @@ class TrackerConfig:
     distance_threshold: float = 1.0
     hit_counter_max: int = 10
     initialization_delay: int = 2
+    confirm_hits: int = 3
     measurement_std: float = 0.1
     accel_std: float = 1.0
     initial_speed_std: float = 1.0
@@ -84,6 +93,8 @@ class TrackerConfig:
             raise ValueError("rate_hz and distance_threshold must be positive")
         if not 0 <= self.initialization_delay < self.hit_counter_max:
             raise ValueError("need 0 <= initialization_delay < hit_counter_max (norfair)")
+        if not 1 <= self.confirm_hits <= 1000:
+            raise ValueError(f"confirm_hits must be in 1..1000, got {self.confirm_hits}")
         if self.measurement_std <= 0 or self.accel_std <= 0 or self.initial_speed_std <= 0:
             raise ValueError("noise standard deviations must be positive")
         if len(self.sensor_xyz) != 3 or len(self.sensor_rpy) != 3:
@@ -255,6 +266,7 @@ class HumanTracker:
             self._estimate_time += (coast + 1) * c.period
         for _ in range(coast):
             self._tracker.update(None)
+            self._count_hits(())
         if coast:
             event = f"coasted {coast}"
         self._last_time = now
@@ -262,7 +274,21 @@ class HumanTracker:
         points, dropped = self._world_points(detections, robot_pose)
         dets = [Detection(points=p[None, :]) for p in points]
         self._tracker.update(dets)
+        self._count_hits(dets)
         return TrackerStep(self.tracks(now), dropped, event, self._estimate_time)
+
+    def _count_hits(self, dets) -> None:
+        """Consecutive matched steps of each not yet reported track (``confirm_hits``).
+
+        An object norfair matched (or created) this step holds one of this step's detections as
+        its ``last_detection``."""
+        this_step = {id(d) for d in dets}
+        for obj in self._tracker.tracked_objects:
+            if getattr(obj, "_rat_confirmed", False):
+                continue
+            streak = getattr(obj, "_rat_streak", 0) + 1 if id(obj.last_detection) in this_step else 0
+            obj._rat_streak = streak
+            obj._rat_confirmed = streak >= self.config.confirm_hits
 
     def _world_points(self, detections, robot_pose) -> tuple[np.ndarray, list[str]]:
         c = self.config
@@ -291,6 +317,8 @@ class HumanTracker:
         out = []
         live = set()
         for obj in self._tracker.get_active_objects():
+            if not getattr(obj, "_rat_confirmed", False):
+                continue                       # not yet matched confirm_hits steps running
             tid = int(obj.id) + self._id_offset
             live.add(tid)
             self._max_id = max(self._max_id, tid)
