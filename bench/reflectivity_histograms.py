@@ -23,8 +23,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 from ratatouille.perception.clutter import realistic_scene  # noqa: E402
 from ratatouille.perception.preprocess import reflec_to_u8  # noqa: E402
 from ratatouille.perception.real_data import DEFAULT_REAL_DIR, load_scans  # noqa: E402
-from ratatouille.perception.render import SensorModel, random_scene  # noqa: E402
-from ratatouille.perception.synth_data import make_renderer  # noqa: E402
+from ratatouille.perception.render import random_scene  # noqa: E402
+from ratatouille.perception.synth_data import REALISTIC_SENSOR, make_renderer  # noqa: E402
 
 BINS = np.arange(0, 257, 8)
 
@@ -68,7 +68,7 @@ def main() -> None:
 
     sources = {"real": summarise([frame_stats(s.reflec, s.range) for s in load_scans(args.real_dir)])}
     old = make_renderer(1024)
-    new = make_renderer(1024, SensorModel(exposure="ouster", near_blind=0.2))
+    new = make_renderer(1024, REALISTIC_SENSOR)
     old_stats, new_stats = [], []
     for i in range(args.frames):
         rng = np.random.default_rng(args.seed * 100_000 + i)

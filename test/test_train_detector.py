@@ -36,7 +36,9 @@ def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path):
     train = meta["train"]
     assert train["background_scans"] == ["a", "b"] and train["held_out_scans"] == ["c"]
     assert 0.05 <= meta["threshold"] <= 0.95
-    assert "held-out real scans c" in train["threshold_choice"]["basis"]
+    choice = train["threshold_choice"]
+    assert choice["basis"].startswith("training real scans a, b")          # never the held-out scan
+    assert set(choice["held_out_real_fp"]) == {"c"}
     assert all("real_fp_per_frame_at_0.4" in e for e in train["validation"])
     assert len(train["hard_negatives_mined"]) == 1          # mined after the first evaluation
 

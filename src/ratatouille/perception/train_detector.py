@@ -248,7 +248,13 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
             if step + 1 < cfg.steps:
                 mined.append(mine(ema.model))
     train_s = time.time() - t_start
-    threshold = _choose_threshold(ema.model, cfg, bg_val or bg_train, val_frames)
+    threshold = _choose_threshold(ema.model, cfg, bg_train, val_frames)
+    if bg_val:
+        held = real_fp_scores(ema.model, bg_val, cfg.channels)
+        threshold["held_out_real_fp_per_frame"] = fp_per_frame(list(held.values()), threshold["threshold"])
+        threshold["held_out_real_fp"] = {k: int(np.sum(v >= threshold["threshold"])) for k, v in held.items()}
+        threshold["held_out_real_scores"] = {k: [round(float(x), 3) for x in np.sort(v)[::-1][:5]]
+                                             for k, v in held.items()}
 
     with open(out / "train.csv", "w", newline="") as fh:
         wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -278,16 +284,17 @@ def _scan_frame(scan):
 
 def _choose_threshold(model: YOLOX, cfg: DetectorTrainConfig, scans, val_frames) -> dict:
     """The stored score threshold: the lowest with at most ``target_fp`` false positives per
-    real frame on ``scans`` (held-out ones when given) and per synthetic validation frame; the
-    node's 0.4 without scans."""
-    if not scans:
-        return {"threshold": 0.4, "basis": "no real scans: the node's default"}
-    fps = real_fp_scores(model, scans, cfg.channels)
+    frame on the training scans ``scans`` and on the synthetic validation frames (never on the
+    held-out scans, which only report what that threshold does); the node's 0.4 without scans."""
     syn = [false_positive_scores(b, s, f.boxes, f.box_ignore)
            for f, (b, s) in zip(val_frames, predict_frames(model, val_frames, cfg.channels, 0.05))]
+    if not scans:
+        return {"threshold": 0.4, "basis": "no real scans: the node's default",
+                "synthetic_fp_per_frame": fp_per_frame(syn, 0.4)}
+    fps = real_fp_scores(model, scans, cfg.channels)
     t = max(choose_threshold(list(fps.values()), cfg.target_fp), choose_threshold(syn, cfg.target_fp))
-    return {"threshold": t, "basis": ("held-out" if _names(cfg.val_backgrounds) else "training") + " real scans "
-            + ", ".join(sorted(fps)) + " and the synthetic validation frames",
+    return {"threshold": t, "basis": "training real scans " + ", ".join(sorted(fps))
+            + " and the synthetic validation frames",
             "real_fp_per_frame": fp_per_frame(list(fps.values()), t),
             "synthetic_fp_per_frame": fp_per_frame(syn, t), "target": cfg.target_fp}
 
