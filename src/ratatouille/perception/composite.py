@@ -146,7 +146,7 @@ def composite(bg: Background, spots, rng: np.random.Generator, looks=None, group
     vis_owner = np.where(visible, owner, -1)
     ground_z = float(np.median([s[2] for s in spots])) if len(spots) else bg.ground_z
     boxes, who, ignore = person_boxes(vis_owner, scene, scan.meta, ground_z)
-    return Frame(out_reflec, out_range, boxes, who, ignore, people_arr)
+    return Frame(out_reflec, out_range, boxes, who, ignore, people_arr, scan.meta)
 
 
 def composite_frames(backgrounds: list[Background], count: int, seed: int, max_people: int = 8,

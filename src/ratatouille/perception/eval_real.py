@@ -120,6 +120,8 @@ def add_subcommand(sub) -> None:
     p.add_argument("--target", type=float, default=0.1, help="false positives per frame the threshold aims at")
     p.add_argument("--synthetic-frames", type=int, default=200, help="held-out synthetic frames (0: none)")
     p.add_argument("--seed", type=int, default=9, help="synthetic held-out set")
+    p.add_argument("--world", default="realistic", choices=("v1", "realistic"),
+                   help="synthetic frames: the first renderer's, or the realistic worlds with clutter")
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--json", default="", help="also write the report here")
     p.set_defaults(func=_cmd)
@@ -143,7 +145,7 @@ def _cmd(args) -> int:
     if args.synthetic_frames:
         from .evaluate import evaluate_checkpoint
         report["synthetic"] = evaluate_checkpoint(args.checkpoint, args.synthetic_frames, args.seed,
-                                                  position_score=threshold)
+                                                  position_score=threshold, world=args.world)
     text = json.dumps(report, indent=2)
     print(text)
     if args.json:

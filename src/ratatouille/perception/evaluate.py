@@ -1,7 +1,10 @@
 """Evaluate a detector checkpoint on held-out synthetic frames: AP50 within 10 m, recall by range,
 and the 3-D position error of matched detections.
 
-    python -m ratatouille.perception.evaluate models/yolox_nano_person.pth [--frames 200] [--seed 9]
+    python -m ratatouille.perception.evaluate models/yolox_nano_person.pth [--frames 200] [--seed 9] [--world realistic]
+
+``world``: ``v1`` (the first renderer's scenes, OS0-128 1024 columns) or ``realistic``
+(:func:`~.synth_data.make_realistic_frames`: clutter, several sensors and widths).
 """
 
 from __future__ import annotations
@@ -14,18 +17,27 @@ import torch
 
 from .detector import PersonDetector
 from .metrics import box_iou, evaluate_detections
-from .synth_data import make_frames, make_renderer
+from .synth_data import make_frames, make_realistic_frames, make_renderer
 
 
 def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_threshold: float = 0.01,
-                        position_score: float = 0.4) -> dict:
+                        position_score: float = 0.4, world: str = "v1") -> dict:
     """Metrics of ``path`` on ``frames`` frames of held-out set ``seed`` (never a training seed)."""
-    renderer = make_renderer(1024)
-    data = make_frames(seed, frames, renderer)
+    if world == "v1":
+        renderer = make_renderer(1024)
+        data = make_frames(seed, frames, renderer)
+    elif world == "realistic":
+        renderer, data = None, make_realistic_frames(seed, frames)
+    else:
+        raise ValueError(f"world must be 'v1' or 'realistic', got {world!r}")
     det = PersonDetector.from_checkpoint(path, score_threshold=score_threshold)
-    det.set_metadata(renderer.meta)
     dets, pos_err, pos_range = [], [], []
+    current = None
     for f in data:
+        meta = f.meta if f.meta is not None else renderer.meta
+        if meta is not current:
+            det.set_metadata(meta)
+            current = meta
         out = det.detect(f.reflec, f.range)
         dets.append((out.boxes, out.scores))
         keep = out.scores >= position_score
@@ -43,7 +55,7 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
     res["position_error_m"] = {"median_within_8m": float(np.median(e[near])) if near.any() else None,
                                "p90_within_8m": float(np.percentile(e[near], 90)) if near.any() else None,
                                "median_all": float(np.median(e)) if len(e) else None, "matched": int(len(e))}
-    res["frames"], res["seed"] = frames, seed
+    res["frames"], res["seed"], res["world"] = frames, seed, world
     return res
 
 
@@ -53,9 +65,12 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--seed", type=int, default=9)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--world", default="v1", choices=("v1", "realistic"))
+    ap.add_argument("--position-score", type=float, default=0.4, help="threshold for recall and positions")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    print(json.dumps(evaluate_checkpoint(args.checkpoint, args.frames, args.seed), indent=2))
+    print(json.dumps(evaluate_checkpoint(args.checkpoint, args.frames, args.seed, position_score=args.position_score,
+                                         world=args.world), indent=2))
 
 
 if __name__ == "__main__":

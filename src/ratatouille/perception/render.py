@@ -144,6 +144,8 @@ class Frame:
         Too few visible pixels to count as a label (evaluation neither rewards nor penalises).
     people : ndarray (P, 2)
         Person axes in the sensor frame (the ground truth for positions).
+    meta : OusterMetadata, optional
+        The sensor that took it (frames of one set may come from several).
     """
 
     reflec: np.ndarray
@@ -152,6 +154,7 @@ class Frame:
     box_person: np.ndarray
     box_ignore: np.ndarray
     people: np.ndarray
+    meta: OusterMetadata | None = None
 
     def box_range(self) -> np.ndarray:
         """Horizontal distance of each box's person from the sensor (m)."""
@@ -422,7 +425,8 @@ class Renderer:
             raise ValueError(f"unknown exposure {m.exposure!r}; choose from {EXPOSURES}")
         owner = np.where(valid, owner, -1)
         boxes, who, ignore = person_boxes(owner, scene, self.meta, self.ground_z)
-        return Frame(reflec, range_counts, boxes, who, ignore, np.asarray(scene.people, dtype=np.float64).reshape(-1, 2))
+        return Frame(reflec, range_counts, boxes, who, ignore, np.asarray(scene.people, dtype=np.float64).reshape(-1, 2),
+                     self.meta)
 
 
 def person_boxes(owner: np.ndarray, scene: Scene, meta: OusterMetadata, ground_z: float,
