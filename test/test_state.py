@@ -425,3 +425,30 @@ def test_a_batch_moves_and_flips_on_its_device():
                                                    "command_len", "humans", "human_len", "bev")} == {"meta"}
     flipped = meta.flipped(torch.tensor([True, False], device="meta"))   # no tensor left on the CPU
     assert flipped.path.device.type == "meta" and flipped.bev.device.type == "meta"
+
+
+def test_collate_one_is_collate_arrays_of_one_state():
+    """The policy node's one-state batch equals collate_arrays([state]): same keys in the same
+    order, values, dtypes, shapes and C order, for every crowd size and the input dtypes a state
+    may hold (float64 arrays, int32 lengths)."""
+    from ratatouille.core.state import PolicyState, collate_one
+
+    rng = np.random.default_rng(5)
+    config = StateConfig()
+    t, p = config.history_steps, config.path_nodes
+    for n in (0, 1, 3, 7):
+        for float_type, len_type in ((np.float32, np.int64), (np.float64, np.int32)):
+            s = PolicyState(rng.normal(size=(p, 4)).astype(float_type), rng.normal(size=(t, 2)).astype(float_type),
+                            int(rng.integers(1, t + 1)), rng.normal(size=(t, 2)).astype(float_type),
+                            int(rng.integers(0, t + 1)), rng.normal(size=(n, t, 2)).astype(float_type),
+                            rng.integers(0, t + 1, n).astype(len_type))
+            want, got = collate_arrays([s]), collate_one(s)
+            assert list(got) == list(want)
+            for k in want:
+                assert got[k].dtype == want[k].dtype and got[k].shape == want[k].shape, k
+                assert np.array_equal(got[k], want[k]) and got[k].flags.c_contiguous, k
+                assert not np.shares_memory(got[k], getattr(s, k) if hasattr(s, k) else np.zeros(1)), k
+    s = empty_state(config)
+    s.path = np.asfortranarray(rng.normal(size=(p, 4)))            # a view in another order
+    assert np.array_equal(collate_one(s)["path"], collate_arrays([s])["path"])
+    assert collate_one(s)["path"].flags.c_contiguous

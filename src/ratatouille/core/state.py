@@ -443,6 +443,32 @@ def collate_arrays(states: Sequence[PolicyState]) -> dict[str, np.ndarray]:
     }
 
 
+def collate_one(state: PolicyState) -> dict[str, np.ndarray]:
+    """``collate_arrays([state])``, the same arrays (values, dtypes, shapes, C order), in about a
+    third of the NumPy calls: what the policy node feeds its ONNX session for every state.
+    A state whose humans and lengths do not fit together goes to :func:`collate_arrays`."""
+    t = state.robot_history.shape[0]
+    n = state.num_humans
+    human_len = np.asarray(state.human_len)
+    if state.humans.shape[1:] != (t, 2) or human_len.shape != (n,):
+        return collate_arrays([state])
+    if n:
+        humans = np.array(state.humans, dtype=np.float32, order="C")[None]
+        lens = np.array(human_len, dtype=np.int64, order="C")[None]
+    else:
+        humans = np.zeros((1, 1, t, 2), dtype=np.float32)
+        lens = np.zeros((1, 1), dtype=np.int64)
+    return {
+        "path": np.array(state.path, dtype=np.float32, order="C")[None],
+        "robot_history": np.array(state.robot_history, dtype=np.float32, order="C")[None],
+        "robot_len": np.array([state.robot_len], dtype=np.int64),
+        "command_history": np.array(state.command_history, dtype=np.float32, order="C")[None],
+        "command_len": np.array([state.command_len], dtype=np.int64),
+        "humans": humans,
+        "human_len": lens,
+    }
+
+
 def collate_states(states: Sequence[PolicyState]) -> StateBatch:
     """Stack states into a :class:`StateBatch`, padding humans to the batch maximum."""
     import torch

@@ -31,7 +31,7 @@ import numpy as np
 import torch
 
 from ratatouille.core.contract import file_sha256
-from ratatouille.core.state import PolicyState, collate_arrays, collate_states
+from ratatouille.core.state import PolicyState, collate_one, collate_states
 from .checkpoint import CheckpointError, load_policy
 from .onnx_export import OUTPUTS, SHA_KEY, export_onnx, onnx_path_for, write_export
 from .config import PolicyConfig
@@ -135,7 +135,7 @@ class OnnxInference:
         return logits, chunks
 
     def infer(self, state: PolicyState, bev: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        arrays = collate_arrays([state])
+        arrays = collate_one(state)           # collate_arrays([state]), in fewer NumPy calls
         if self.config.encoder == "bev":
             arrays["bev"] = np.asarray(bev if bev is not None else state_bev(state, self.config),
                                        dtype=np.float32)[None]
