@@ -452,3 +452,34 @@ def test_collate_one_is_collate_arrays_of_one_state():
     s.path = np.asfortranarray(rng.normal(size=(p, 4)))            # a view in another order
     assert np.array_equal(collate_one(s)["path"], collate_arrays([s])["path"])
     assert collate_one(s)["path"].flags.c_contiguous
+
+
+def test_the_path_constants_kept_give_the_numbers_recomputed_at_every_call():
+    """PathPolyline keeps each segment's squared length, length and heading from construction;
+    project and pose_at give bit for bit what recomputing them at each call gives."""
+    rng = np.random.default_rng(11)
+    for k in range(60):
+        pts = np.cumsum(rng.normal(0, 1.0, (int(rng.integers(2, 200)), 2)), axis=0) + rng.normal(0, 1e3, 2)
+        path = PathPolyline(pts, closed=bool(k % 2))
+        a, seg, cum = path.points[:-1], path._seg, path._cum
+        for _ in range(10):
+            p = path.points[int(rng.integers(len(path.points)))] + rng.normal(0, 2.0, 2)
+            hint = None if rng.random() < 0.3 else float(rng.uniform(0, path.length))
+            seg_len2 = np.einsum("ij,ij->i", seg, seg)
+            t = np.clip(np.einsum("ij,ij->i", p - a, seg) / seg_len2, 0.0, 1.0)
+            d2 = np.sum((a + t[:, None] * seg - p) ** 2, axis=1)
+            s_all = cum[:-1] + t * np.sqrt(seg_len2)
+            if hint is not None:
+                gap = np.abs(s_all - hint)
+                if path.closed:
+                    gap = np.minimum(gap, path.length - gap)
+                near = (gap <= 2.0) | ((cum[:-1] <= hint + 2.0) & (cum[1:] >= hint - 2.0))
+                if np.any(near):
+                    d2 = np.where(near, d2, np.inf)
+            assert path.project(p, s_hint=hint) == float(s_all[int(np.argmin(d2))])
+            s = rng.uniform(-1.0, path.length + 1.0, int(rng.integers(1, 40)))
+            w = path._wrap(s)
+            i = np.clip(np.searchsorted(cum, w, side="right") - 1, 0, len(seg) - 1)
+            xy = path.points[i] + ((w - cum[i]) / (cum[i + 1] - cum[i]))[:, None] * seg[i]
+            want = np.column_stack([xy, np.arctan2(seg[i][:, 1], seg[i][:, 0])])
+            assert np.array_equal(path.pose_at(s), want)

@@ -49,6 +49,11 @@ class PathPolyline:
         self.points = pts
         self._seg = np.diff(pts, axis=0)
         self._cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(self._seg, axis=1))])
+        # What project() and pose_at() would otherwise recompute from the vertices at every call
+        # (the state node calls both every tick): the same expressions, evaluated once.
+        self._seg_len2 = np.einsum("ij,ij->i", self._seg, self._seg)
+        self._seg_len = np.sqrt(self._seg_len2)
+        self._heading = np.arctan2(self._seg[:, 1], self._seg[:, 0])
 
     @property
     def length(self) -> float:
@@ -73,8 +78,7 @@ class PathPolyline:
         seg_len = self._cum[i + 1] - self._cum[i]
         t = ((s - self._cum[i]) / seg_len)[:, None]
         xy = self.points[i] + t * seg
-        heading = np.arctan2(seg[:, 1], seg[:, 0])
-        return np.column_stack([xy, heading])
+        return np.column_stack([xy, self._heading[i]])      # arctan2 of each segment, element-wise
 
     def project(self, xy: np.ndarray, s_hint: float | None = None, window: float = 2.0) -> float:
         """Arc length of the point on the path closest to ``xy``.
@@ -91,10 +95,10 @@ class PathPolyline:
         """
         p = np.asarray(xy, dtype=np.float64)
         a = self.points[:-1]
-        seg_len2 = np.einsum("ij,ij->i", self._seg, self._seg)
+        seg_len2 = self._seg_len2
         t = np.clip(np.einsum("ij,ij->i", p - a, self._seg) / seg_len2, 0.0, 1.0)
         d2 = np.sum((a + t[:, None] * self._seg - p) ** 2, axis=1)
-        s_all = self._cum[:-1] + t * np.sqrt(seg_len2)
+        s_all = self._cum[:-1] + t * self._seg_len
         if s_hint is not None:
             gap = np.abs(s_all - s_hint)
             if self.closed:
