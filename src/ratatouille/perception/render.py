@@ -329,7 +329,7 @@ class Renderer:
             hit = (np.abs(den) > 1e-9) & (t > 0) & (sseg >= 0) & (sseg <= 1) & (z >= gz) & (z <= gz + height) \
                 & (t < t_best)
             seg_len = math.hypot(ex, ey)
-            phase = sseg * seg_len / period
+            phase = np.where(hit, sseg, 0.0) * seg_len / period     # rays parallel to the wall: no hit
             tex = alb * (1.0 + 0.3 * np.sign(np.sin(2 * np.pi * phase)))
             if glass is not None and glass[k, 2] > 0:
                 sill, head, share = glass[k]
