@@ -126,7 +126,10 @@ def test_a_node_dying_stops_the_whole_stack_loudly(tmp_path):
     assert "[bridge]" in echo.getvalue()  # output is prefixed per node
 
 
-def test_ctrl_c_stops_every_node(tmp_path):
+@pytest.mark.parametrize("sig, said", [(signal.SIGINT, "Ctrl-C"), (signal.SIGTERM, "SIGTERM")])
+def test_ctrl_c_stops_every_node(tmp_path, sig, said):
+    """Ctrl-C, or a SIGTERM from a supervisor, stops every node (nodes run in their own sessions,
+    so a launcher killed outright would leave them running)."""
     stack_file = tmp_path / "s.yaml"
     stack_file.write_text(STACK)
     marker = f"/vtr/command_{tmp_path.name}"     # a unique argument to find the node processes by
@@ -148,7 +151,7 @@ def test_ctrl_c_stops_every_node(tmp_path):
         assert not missing, missing + "\n" + log_path.read_text()[-2000:]
         # Found by its arguments now, or the last check would prove nothing.
         assert node_pids(), "the mpc node's process is not found by its arguments"
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
         proc.wait(timeout=60)                     # the launcher's own grace period is 5 s
     finally:
         if proc.poll() is None:
@@ -163,5 +166,5 @@ def test_ctrl_c_stops_every_node(tmp_path):
                 pass
     out = log_path.read_text()
     assert proc.returncode == 130, out[-2000:]
-    assert "Ctrl-C: stopping every node" in out
+    assert f"{said}: stopping every node" in out
     assert left == [], "a node outlived the launcher"

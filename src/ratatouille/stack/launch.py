@@ -190,6 +190,8 @@ class Launcher:
         self.procs: dict[str, subprocess.Popen] = {}
         self._threads: list[threading.Thread] = []
         self._lock = threading.Lock()
+        self._interrupted = threading.Event()     # set by run()'s SIGINT / SIGTERM handlers
+        self._signal_name = ""
         self.message = ""
 
     def _pump(self, name: str, stream) -> None:
@@ -241,11 +243,16 @@ class Launcher:
             t.join(timeout=1.0)
 
     def wait(self, timeout: float | None = None) -> int:
-        """Block until the stack ends; returns 0 (ended cleanly), 1 (a node died), 124 (timeout)."""
+        """Block until the stack ends; returns 0 (ended cleanly), 1 (a node died), 124 (timeout),
+        130 (Ctrl-C or SIGTERM, see :meth:`run`)."""
         ends = {n.name for n in self.stack.nodes if n.ends_stack}
         deadline = None if timeout is None else time.monotonic() + timeout
         try:
             while True:
+                if self._interrupted.is_set():
+                    self.message = f"{self._signal_name}: stopping every node"
+                    self._say(self.message)
+                    return 130
                 for name, proc in self.procs.items():
                     rc = proc.poll()
                     if rc is None:
@@ -265,14 +272,27 @@ class Launcher:
         finally:
             self.stop()
 
+    def _on_signal(self, signum, _frame) -> None:
+        self._signal_name = "Ctrl-C" if signum == signal.SIGINT else signal.Signals(signum).name
+        self._interrupted.set()
+
     def run(self, timeout: float | None = None) -> int:
+        """Start the stack and wait for it; SIGINT and SIGTERM stop it (exit code 130).
+
+        The signal handlers only set a flag that :meth:`wait` polls. A KeyboardInterrupt
+        raised wherever the main thread happens to be can land between a lock's acquire and
+        its ``with`` block (CPython does not protect that window), leaving the output lock
+        held and the launcher hung after its nodes stopped; a flag has no such window."""
+        handlers = {}
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                handlers[sig] = signal.signal(sig, self._on_signal)
         try:
             self.start()
             return self.wait(timeout)
-        except KeyboardInterrupt:
-            self._say("Ctrl-C: stopping every node")
-            self.stop()
-            return 130
+        finally:
+            for sig, handler in handlers.items():
+                signal.signal(sig, handler)
 
 
 def launch_main(args) -> int:
