@@ -11,7 +11,7 @@ import pytest
 from ratatouille import REPO_ROOT
 from ratatouille.cli import main
 from ratatouille.perception.composite import Background, composite
-from ratatouille.perception.eval_real import (choose_threshold, cross_validated_fp, detect_scans,
+from ratatouille.perception.eval_real import (choose_threshold, cross_validated_fp, detect_scans, fold_report,
                                               false_positive_scores, fp_per_frame, real_report)
 from ratatouille.perception.ouster import synthetic_os0_128
 from ratatouille.perception.real_data import load_scans
@@ -106,3 +106,35 @@ def test_eval_detector_cli_on_a_scan_directory(tmp_path, capsys):
     rep = json.loads(out.read_text())["real"]
     assert rep["frames"] == 2 and set(rep["per_scan"]) == {"a", "b"} and rep["threshold"] == 0.4
     assert rep["fp_per_frame"] == np.mean([v["false_positives"] for v in rep["per_scan"].values()])
+
+
+def test_fold_report_scores_each_scan_by_the_fold_that_held_it_out():
+    folds = {"A.pth": {"threshold": 0.5, "scores": {"a": np.array([0.6, 0.45]), "b": np.array([])}},
+             "B.pth": {"threshold": 0.3, "scores": {"c": np.array([0.35])}}}
+    rep = fold_report(folds, threshold=0.4)
+    assert rep["scans"] == 3
+    assert rep["per_scan"]["a"] == {"fold": "A.pth", "threshold": 0.5, "false_positives": 1,
+                                    "false_positives_at_threshold": 2}
+    assert rep["per_scan"]["c"]["false_positives"] == 1 and rep["per_scan"]["c"]["false_positives_at_threshold"] == 0
+    assert rep["fp_per_frame_at_fold_thresholds"] == pytest.approx(2 / 3)
+    assert rep["fp_per_frame_at_threshold"] == pytest.approx(2 / 3)
+    folds["B.pth"]["scores"]["a"] = np.array([])
+    with pytest.raises(ValueError, match="held out by both"):
+        fold_report(folds, 0.4)
+
+
+def test_eval_detector_folds_on_tiny_fold_models(tmp_path):
+    """Two tiny fold models trained on a fixture directory, each holding one scan out."""
+    root = write_scan_dir(tmp_path / "scans", names=("a", "b"))
+    for held in ("a", "b"):
+        assert main(["train-detector", "--out", str(tmp_path / held), "--frames", "2", "--val-frames", "1",
+                     "--steps", "1", "--batch", "2", "--eval-every", "1", "--no-progress", "--threads", "1",
+                     "--backgrounds", str(root), "--val-backgrounds", held]) == 0
+    out = tmp_path / "r.json"
+    folds = f"{tmp_path / 'a' / 'detector.pth'},{tmp_path / 'b' / 'detector.pth'}"
+    assert main(["eval-detector", str(tmp_path / "a" / "detector.pth"), "--real-dir", str(root),
+                 "--synthetic-frames", "0", "--threshold", "0.4", "--folds", folds, "--json", str(out)]) == 0
+    cv = json.loads(out.read_text())["cross_validated_folds"]
+    assert cv["scans"] == 2
+    assert cv["per_scan"]["a"]["fold"].endswith("a/detector.pth")
+    assert cv["per_scan"]["b"]["fold"].endswith("b/detector.pth")

@@ -87,6 +87,26 @@ def recording_groups(scans) -> dict[str, str]:
     return {s.name: (s.info or {}).get("source_path", s.name) for s in scans}
 
 
+def fold_report(folds: dict[str, dict], threshold: float) -> dict:
+    """Cross-validation over fold models: ``folds`` maps a fold checkpoint to ``{"threshold": its
+    own stored threshold, "scores": {held-out scan: detection scores}}``; each scan is scored only
+    by the fold that held it out, at that fold's threshold and at ``threshold`` (the shipped one)."""
+    own, shipped, seen = {}, {}, {}
+    for name, fold in folds.items():
+        for scan, scores in fold["scores"].items():
+            if scan in seen:
+                raise ValueError(f"scan {scan} is held out by both {seen[scan]} and {name}")
+            seen[scan] = name
+            s = np.asarray(scores, dtype=np.float64)
+            own[scan] = {"fold": name, "threshold": fold["threshold"], "false_positives": int(np.sum(s >= fold["threshold"]))}
+            shipped[scan] = int(np.sum(s >= threshold))
+    n = max(len(own), 1)
+    return {"scans": len(own), "threshold": threshold,
+            "fp_per_frame_at_fold_thresholds": sum(v["false_positives"] for v in own.values()) / n,
+            "fp_per_frame_at_threshold": sum(shipped.values()) / n,
+            "per_scan": {k: {**own[k], "false_positives_at_threshold": shipped[k]} for k in own}}
+
+
 def detector_fn(checkpoint: str | Path, threads: int = 1, score_threshold: float = 0.05):
     """``detect(reflec, range, meta) -> (boxes, scores)`` of a checkpoint (exports for other
     image sizes are made in memory)."""
@@ -123,6 +143,9 @@ def add_subcommand(sub) -> None:
     p.add_argument("--world", default="realistic", choices=("v1", "realistic"),
                    help="synthetic frames: the first renderer's, or the realistic worlds with clutter")
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--folds", default="",
+                   help="comma-separated fold checkpoints (train-detector --val-backgrounds): each scores the "
+                        "scans it held out, at its own threshold and at --threshold")
     p.add_argument("--json", default="", help="also write the report here")
     p.set_defaults(func=_cmd)
 
@@ -142,6 +165,17 @@ def _cmd(args) -> int:
     detect = detector_fn(args.checkpoint, args.threads)
     report = {"checkpoint": str(args.checkpoint), "real": real_report(detect_scans(detect, scans), threshold,
                                                                       recording_groups(scans), args.target)}
+    if args.folds:
+        folds = {}
+        for ckpt in [c for c in args.folds.split(",") if c]:
+            meta = load_checkpoint(ckpt)[1]
+            held = meta.get("train", {}).get("held_out_scans") or []
+            if not held:
+                raise ValueError(f"{ckpt}: held no scans out (train-detector --val-backgrounds)")
+            fold_detect = detector_fn(ckpt, args.threads)
+            folds[ckpt] = {"threshold": float(meta.get("threshold", NODE_THRESHOLD)),
+                           "scores": {k: v[1] for k, v in detect_scans(fold_detect, [s for s in scans if s.name in held]).items()}}
+        report["cross_validated_folds"] = fold_report(folds, threshold)
     if args.synthetic_frames:
         from .evaluate import evaluate_checkpoint
         report["synthetic"] = evaluate_checkpoint(args.checkpoint, args.synthetic_frames, args.seed,
