@@ -19,6 +19,11 @@ killed / (killed + survived - equivalent); and each module's score at its first 
     python scripts/mutation.py --report     # rewrite the report (e.g. after editing the equivalents)
     python scripts/mutation.py --only mux --out /tmp/m    # a scratch run: runs/mutation is left alone
     python scripts/mutation.py --only train --out /tmp/m --tests test/test_train_loop.py   # fewer tests
+    python scripts/mutation.py --only train --resume --retry 'x_train__*'   # finish a stopped run
+
+``--resume`` continues a stopped run in its directory, on the commit that run copied (mutmut keeps
+every verdict it reached; ``--retry`` clears the verdicts of the mutants it names first, e.g. those
+judged while something outside the run broke it).
 
 Slow (minutes per module): not part of the default test run. docs/testing.md has the figures.
 """
@@ -26,6 +31,7 @@ Slow (minutes per module): not part of the default test run. docs/testing.md has
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import ast
 import difflib
 import functools
@@ -72,6 +78,7 @@ def prepare(name: str, module: str, tests: list[str]) -> Path:
     work.mkdir(parents=True)
     archive = subprocess.run(["git", "archive", "HEAD"], cwd=ROOT, capture_output=True, check=True).stdout
     subprocess.run(["tar", "-x", "-C", str(work)], input=archive, check=True)
+    (work / COMMIT_FILE).write_text(_head_commit() + "\n")
     with (work / "pyproject.toml").open("a") as f:
         f.write("\n[tool.mutmut]\n")
         f.write(f"source_paths = [{json.dumps(module)}]\n")
@@ -82,6 +89,28 @@ def prepare(name: str, module: str, tests: list[str]) -> Path:
         f.write("timeout_multiplier = 1.0\n")
         f.write('also_copy = ["test", "src/ratatouille", "models", "params", "msg_defs"]\n')
     return work
+
+
+COMMIT_FILE = ".mutation_commit"     # the commit a module's copy was made from
+
+
+def _head_commit() -> str:
+    return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                          text=True).stdout.strip()
+
+
+def clear_verdicts(work: Path, module: str, patterns: list[str]) -> int:
+    """Forget mutmut's verdicts on the mutants whose names match ``patterns`` (fnmatch, on the
+    name after the module path), so a resumed run tests them again; returns how many."""
+    meta = work / "mutants" / (module + ".meta")
+    data = json.loads(meta.read_text())
+    cleared = 0
+    for key, code in data["exit_code_by_key"].items():
+        if code is not None and any(fnmatch.fnmatch(key.rsplit(".", 1)[-1], p) for p in patterns):
+            data["exit_code_by_key"][key] = None
+            cleared += 1
+    meta.write_text(json.dumps(data, indent=4))
+    return cleared
 
 
 def results(work: Path) -> dict[str, str]:
@@ -174,7 +203,13 @@ def main(argv=None) -> int:
                          "another folder for a scratch run that leaves the recorded scores alone)")
     ap.add_argument("--tests", default="",
                     help="comma-separated test files in place of the table's (scratch runs only, with --out)")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue a stopped run in its existing directory, on the commit it copied")
+    ap.add_argument("--retry", default="",
+                    help="with --resume: comma-separated mutant name patterns whose verdicts are cleared first")
     args = ap.parse_args(argv)
+    if args.retry and not args.resume:
+        raise SystemExit("--retry only makes sense with --resume")
     if args.tests and args.out.resolve() == OUT.resolve():
         raise SystemExit("--tests gives scores that are not the table's: use it with --out")
     set_out(args.out)
@@ -188,12 +223,18 @@ def main(argv=None) -> int:
         raise SystemExit(f"unknown module(s) {unknown}; known: {', '.join(MODULES)}")
     load_equivalents()   # a malformed file fails before the slow part
     env = {**os.environ, "OMP_NUM_THREADS": "1", "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                            text=True).stdout.strip()
     for name in names:
         module, tests = MODULES[name]
         tests = [t for t in args.tests.split(",") if t] or tests
-        work = prepare(name, module, tests)
+        work = OUT / name
+        if args.resume and (work / "mutants").exists():
+            patterns = [p for p in args.retry.split(",") if p]
+            if patterns:
+                print(f"[mutation] {name}: {clear_verdicts(work, module, patterns)} verdicts cleared", flush=True)
+        else:
+            work = prepare(name, module, tests)
+        commit_file = work / COMMIT_FILE
+        commit = commit_file.read_text().strip() if commit_file.exists() else "?"
         t0 = time.perf_counter()
         print(f"[mutation] {name}: mutating {module}, tests {' '.join(tests)}", flush=True)
         subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.children)], cwd=work,
