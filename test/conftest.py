@@ -1,9 +1,18 @@
 import os
 import sys
+import threading
 from pathlib import Path
 
 import pytest
 import torch
+import tqdm
+
+# tqdm's default class lock includes a multiprocessing lock, a semaphore shared by every process
+# forked after it exists. Mutation testing forks one process per mutant from one server: a mutant
+# killed at its time limit while drawing a progress bar left that semaphore held, and every later
+# mutant that drew a bar hung on it until its own limit (scripts/mutation.py's train run). Tests
+# draw bars in one process only, so a per-process thread lock is all they need.
+tqdm.tqdm.set_lock(threading.RLock())
 
 sys.path.insert(0, str(Path(__file__).parent))  # test helpers (synthetic.py)
 
