@@ -213,6 +213,13 @@ def run_node(make_node: Callable[[], Node], argv: list[str] | None = None,
             executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # rclpy's SIGINT handler shuts the context down at once, and a callback already running
+        # then fails on its next publish with "publisher's context is invalid" (rcl's RCLError,
+        # a RuntimeError): that is the shutdown asked for, not a crash. With the context still
+        # up, the error is real.
+        if rclpy.ok():
+            raise
     finally:
         if node is not None:
             # A node may end the process itself (rclpy.shutdown() in a callback) with a verdict.
