@@ -25,6 +25,17 @@ from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 
 
+@pytest.fixture
+def ros(monkeypatch):
+    """For a node run in this process (``run_node``): its own domain, LOCALHOST, and the rclpy
+    context shut down afterwards. A test module takes it with ``from ros_harness import ros``."""
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(unique_domain()))
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    yield
+    if rclpy.ok():
+        rclpy.shutdown()
+
+
 def ros_env(domain: int, **extra: str) -> dict:
     env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
            "PYTHONUNBUFFERED": "1", "OMP_NUM_THREADS": "1"}

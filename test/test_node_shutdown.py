@@ -9,22 +9,14 @@ from __future__ import annotations
 
 import pytest
 
-from ros_harness import unique_domain
+
+from ros_harness import ros  # noqa: F401 - the fixture
 
 import rclpy  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from std_msgs.msg import Empty  # noqa: E402
 
 from ratatouille_nodes.common import run_node  # noqa: E402
-
-
-@pytest.fixture
-def ros(monkeypatch):
-    monkeypatch.setenv("ROS_DOMAIN_ID", str(unique_domain()))
-    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    yield
-    if rclpy.ok():
-        rclpy.shutdown()
 
 
 class PublishesAfterShutdown(Node):

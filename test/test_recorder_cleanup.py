@@ -7,20 +7,12 @@ import os
 
 import pytest
 
-from ros_harness import unique_domain
+
+from ros_harness import ros, unique_domain  # noqa: F401 - ros: the fixture
 
 import rclpy  # noqa: E402
 
 from ratatouille_nodes import recorder as rec  # noqa: E402
-
-
-@pytest.fixture
-def ros(monkeypatch):
-    monkeypatch.setenv("ROS_DOMAIN_ID", str(unique_domain()))
-    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    yield
-    if rclpy.ok():
-        rclpy.shutdown()
 
 
 @pytest.mark.parametrize("fail_in", ["create_timer", "create_subscription"])
