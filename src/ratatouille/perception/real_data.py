@@ -8,7 +8,7 @@ optionally ``raw_reflectivity`` (uint8, the sensor's calibrated reflectivity), a
 JSON of each sensor. Without ``index.json`` every ``*.npz`` under the directory is a scan and its
 metadata is the ``metadata`` string stored in the npz.
 
-The default directory is ``../shared/real_ouster`` beside the repository (data kept outside it:
+The default directory is ``real_ouster`` in the data directory kept beside the repository (data kept outside it:
 docs/perception.md says what it holds); it is read, never copied.
 """
 
