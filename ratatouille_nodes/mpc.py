@@ -84,6 +84,7 @@ class MPCNode(Node):
         self.mpc = PathTrackingMPC(SimConfig(v_max=p.v_max, omega_max=p.omega_max), horizon=p.horizon,
                                    v_ref=p.v_ref)
         self.view: TrackerView | None = None
+        self.pose: np.ndarray | None = None     # the latest localised pose, kept across paths
         self.pose_time = None
         self.pub = self.create_publisher(Twist, p.command_topic, RELIABLE_QOS)
         self.create_subscription(Odometry, p.pose_topic, self._on_pose, SENSOR_QOS)
@@ -92,11 +93,17 @@ class MPCNode(Node):
 
     def _on_path(self, msg: PathMsg) -> None:
         try:
-            self.view = TrackerView(polyline_of_path(msg))
+            view = TrackerView(polyline_of_path(msg))
         except ValueError as exc:
             self.view = None
             self.get_logger().error(f"taught path rejected: {exc}")
             return
+        # A path that arrives after the pose (a re-published or late latched path) must start
+        # from that pose: the view's default is the origin, and the pose is still fresh.
+        if self.pose is not None:
+            view.pose = self.pose
+            view.s = view.path.project(self.pose[:2])
+        self.view = view
         self.mpc.reset()
         self.get_logger().info(f"taught path: {len(msg.poses)} poses, {self.view.path.length:.1f} m")
 
@@ -105,6 +112,7 @@ class MPCNode(Node):
         if not np.all(np.isfinite(pose)):
             self.get_logger().error("non-finite localised pose ignored", throttle_duration_sec=1.0)
             return
+        self.pose = pose
         if self.view is not None:
             hint = self.view.s if self.view.cmd_hist else None
             self.view.pose = pose
@@ -112,6 +120,10 @@ class MPCNode(Node):
         self.pose_time = self.get_clock().now()
 
     def _on_timer(self) -> None:
+        self.pub.publish(self.command())
+
+    def command(self) -> Twist:
+        """This tick's command: the tracker's first step, or zero without a fresh pose and a path."""
         cmd = Twist()
         now = self.get_clock().now()
         fresh = self.pose_time is not None and (now - self.pose_time).nanoseconds * 1e-9 <= self.p.pose_timeout
@@ -121,7 +133,7 @@ class MPCNode(Node):
             v, w = self.mpc.act(self.view)
             cmd.linear.x, cmd.angular.z = float(v), float(w)
             self.view.cmd_hist = (self.view.cmd_hist + [np.array([v, w])])[-10:]
-        self.pub.publish(cmd)
+        return cmd
 
 
 def main() -> int:

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ros_harness import NodeProcess, Probe, ROOT, unique_domain
+from ros_harness import NodeProcess, Probe, ROOT, ros, unique_domain  # noqa: F401 - ros: the fixture
+
+import rclpy  # noqa: E402
 
 from geometry_msgs.msg import PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import Odometry, Path as PathMsg  # noqa: E402
@@ -20,9 +22,37 @@ from ratatouille.core.paths import straight_path  # noqa: E402
 from ratatouille.sim.config import SimConfig  # noqa: E402
 from ratatouille.sim.mpc import PathTrackingMPC  # noqa: E402
 from ratatouille_nodes.common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS  # noqa: E402
-from ratatouille_nodes.mpc import MPCParams, TrackerView  # noqa: E402
+from ratatouille_nodes.mpc import MPCNode, MPCParams, TrackerView  # noqa: E402
 
 POSE = np.array([1.0, 0.3, 0.0])
+PATH = straight_path(10.0)
+
+
+def path_message() -> PathMsg:
+    msg = PathMsg()
+    msg.header.frame_id = "world"
+    for x, y in PATH.points:
+        ps = PoseStamped()
+        ps.header.frame_id = "world"
+        ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+        msg.poses.append(ps)
+    return msg
+
+
+def odometry(stamp) -> Odometry:
+    o = Odometry()
+    o.header.stamp = stamp
+    o.header.frame_id, o.child_frame_id = "world", "base_link"
+    o.pose.pose.position.x, o.pose.pose.position.y = float(POSE[0]), float(POSE[1])
+    set_yaw(o.pose.pose.orientation, float(POSE[2]))
+    return o
+
+
+def tracker_command_at_pose() -> np.ndarray:
+    """PathTrackingMPC's cold-start command at POSE on PATH, computed here."""
+    p = MPCParams()
+    mpc = PathTrackingMPC(SimConfig(v_max=p.v_max, omega_max=p.omega_max), horizon=p.horizon, v_ref=p.v_ref)
+    return mpc.act(TrackerView(PATH, POSE.copy(), PATH.project(POSE[:2])))
 
 
 def test_mpc_node_commands_what_the_tracker_computes_and_stops_without_a_pose(tmp_path):
@@ -36,36 +66,17 @@ def test_mpc_node_commands_what_the_tracker_computes_and_stops_without_a_pose(tm
         cmds = probe.listen(Twist, topics.MPC_COMMAND, RELIABLE_QOS)
         assert probe.spin_until(lambda: path_pub.get_subscription_count() > 0 and
                                 odom_pub.get_subscription_count() > 0, 60.0), proc.log()[-2000:]
-        path = straight_path(10.0)
-        msg = PathMsg()
-        msg.header.frame_id = "world"
-        for x, y in path.points:
-            ps = PoseStamped()
-            ps.header.frame_id = "world"
-            ps.pose.position.x, ps.pose.position.y = float(x), float(y)
-            msg.poses.append(ps)
-        path_pub.publish(msg)
+        path_pub.publish(path_message())
         assert probe.spin_until(lambda: "taught path" in proc.log(), 20.0), proc.log()[-2000:]
-
-        def odom():
-            o = Odometry()
-            o.header.stamp = n.get_clock().now().to_msg()
-            o.header.frame_id, o.child_frame_id = "world", "base_link"
-            o.pose.pose.position.x, o.pose.pose.position.y = float(POSE[0]), float(POSE[1])
-            set_yaw(o.pose.pose.orientation, float(POSE[2]))
-            return o
 
         moving = lambda: [c for c in cmds if c.linear.x != 0.0 or c.angular.z != 0.0]  # noqa: E731
         for _ in range(200):
-            odom_pub.publish(odom())
+            odom_pub.publish(odometry(n.get_clock().now().to_msg()))
             probe.spin_for(0.05)
             if moving():
                 break
         first = moving()[0]
-        p = MPCParams()
-        mpc = PathTrackingMPC(SimConfig(v_max=p.v_max, omega_max=p.omega_max), horizon=p.horizon, v_ref=p.v_ref)
-        view = TrackerView(path, POSE.copy(), path.project(POSE[:2]))
-        v, w = mpc.act(view)
+        v, w = tracker_command_at_pose()
         np.testing.assert_allclose([first.linear.x, first.angular.z], [v, w], atol=1e-9)
         assert w < 0.0 < v                              # left of the path: steer right, drive on
         # No pose any more: the node stops within its pose timeout (counted in messages).
@@ -75,3 +86,23 @@ def test_mpc_node_commands_what_the_tracker_computes_and_stops_without_a_pose(tm
     finally:
         probe.close()
         proc.stop()
+
+
+def test_a_path_after_the_pose_is_tracked_from_that_pose(ros):
+    """Once seen in a loaded CI run: the latched path reached the node after a pose, and the node
+    commanded (1, 0), the tracker's answer for a robot at the origin, while the pose was fresh."""
+    rclpy.init()
+    node = MPCNode()
+    try:
+        expected = tracker_command_at_pose()
+        stamp = node.get_clock().now().to_msg()
+        node._on_pose(odometry(stamp))          # the pose first, then the (late) path
+        node._on_path(path_message())
+        cmd = node.command()
+        np.testing.assert_allclose([cmd.linear.x, cmd.angular.z], expected, atol=1e-9)
+        node.command()                           # the tracker warm-starts and keeps a history
+        node._on_path(path_message())            # the same path re-published, no new pose
+        cmd = node.command()
+        np.testing.assert_allclose([cmd.linear.x, cmd.angular.z], expected, atol=1e-9)
+    finally:
+        node.destroy_node()
