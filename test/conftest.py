@@ -7,6 +7,8 @@ import pytest
 import torch
 import tqdm
 
+from ratatouille.perception.real_data import external_data_dir
+
 # tqdm's default class lock includes a multiprocessing lock, a semaphore shared by every process
 # forked after it exists. Mutation testing forks one process per mutant from one server: a mutant
 # killed at its time limit while drawing a progress bar left that semaphore held, and every later
@@ -33,8 +35,7 @@ def _seed_everything():
 # absent they are deselected at collection, said in the run's header and counted in its summary
 # as "deselected", never skipped.
 CI = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
-EXTERNAL_DATA = Path(os.environ.get("RATATOUILLE_EXTERNAL_DATA")
-                     or Path(__file__).resolve().parents[2] / "shared")
+EXTERNAL_DATA = external_data_dir()
 
 
 def pytest_report_header(config):

@@ -3,19 +3,15 @@ background's range at that pixel; what is in front of them stays; labels are the
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from ratatouille import REPO_ROOT
 from ratatouille.perception.composite import Background, composite, composite_frames, place_people
 from ratatouille.perception.ouster import Projection, range_image_to_metres, synthetic_os0_128
-from ratatouille.perception.real_data import RealScan, exposure_gain, load_scans
+from ratatouille.perception.real_data import DEFAULT_REAL_DIR, RealScan, exposure_gain, load_scans
 from ratatouille.perception.render import Renderer, Scene, SensorModel
 
-REAL = Path(os.environ.get("RATATOUILLE_EXTERNAL_DATA") or REPO_ROOT.parent / "shared") / "real_ouster"
+REAL = DEFAULT_REAL_DIR
 GAIN = 500.0
 
 

@@ -2,22 +2,19 @@
 renderer built from real metadata files (the rays it casts are the metadata's)."""
 
 from __future__ import annotations
-
 import json
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from ratatouille import REPO_ROOT
 from ratatouille.perception.ouster import (SENSOR_BEAMS, OusterMetadata, Projection, range_image_to_metres,
                                            synthetic_os0_128, synthetic_ouster)
+from ratatouille.perception.real_data import DEFAULT_REAL_DIR
 from ratatouille.perception.render import Renderer, Scene, SensorModel
 from ratatouille.perception.synth_data import make_renderer
 
-REAL = Path(os.environ.get("RATATOUILLE_EXTERNAL_DATA") or REPO_ROOT.parent / "shared") / "real_ouster"
+REAL = DEFAULT_REAL_DIR
 REAL_FILES = ["os0_v301.json", "os0_512_crc.json", "os0_zm.json", "os0_v230_lb.json", "os1_v230_lb.json",
               "os2_v230.json", "posedelta1_s1.json", "posedelta2_s0.json", "posedelta2_s1.json"]
 

@@ -15,15 +15,29 @@ docs/perception.md says what it holds); it is read, never copied.
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ratatouille import REPO_ROOT
+
 from .ouster import OusterMetadata
 
-#: Where the real scans live unless told otherwise (outside the repository).
-DEFAULT_REAL_DIR = Path(__file__).resolve().parents[3].parent / "shared" / "real_ouster"
+#: The environment variable that names the folder of data kept beside the repository.
+EXTERNAL_DATA_ENV = "RATATOUILLE_EXTERNAL_DATA"
+
+
+def external_data_dir() -> Path:
+    """The folder of data kept beside the repository (not in a clone): ``$RATATOUILLE_EXTERNAL_DATA``,
+    else ``shared/`` next to the repository's folder. The one owner of that location."""
+    named = os.environ.get(EXTERNAL_DATA_ENV)
+    return Path(named) if named else REPO_ROOT.parent / "shared"
+
+
+#: Where the real scans live unless told otherwise (in the external data folder).
+DEFAULT_REAL_DIR = external_data_dir() / "real_ouster"
 
 
 @dataclass
