@@ -6,6 +6,13 @@ stack adds tracker estimates, latency and acceleration limits, so it is not
 expected to reproduce eval's trajectories exactly. Stated tolerance: the same
 number of successes give or take one episode, no collision where eval has none
 more than once, and mean progress (metres driven) within 25%.
+
+The episodes are ones whose eval outcome does not hang on a fine margin: the shipped policy
+reaches the goal on every one of each scenario's four suite seeds. On a marginal episode (eval
+collides or runs out of time near the goal) the stack's timing decides the outcome either way,
+and a loaded run once failed because the stack reached the goal on two episodes where eval had
+not. (The circles with people are all marginal for the shipped policy, so the circles here are
+empty and the people are on the straight path.)
 """
 
 from pathlib import Path
@@ -15,7 +22,7 @@ import pytest
 from ros_harness import ROOT, unique_domain
 
 MODEL = ROOT / "models" / "ratatouille_cpu.pt"
-SCENARIOS = ("straight_s1_d0", "circle_ccw_s1_d3", "circle_cw_s2_d3")
+SCENARIOS = ("straight_s2_d3", "circle_cw_s1_d0", "circle_ccw_s1_d0")
 
 
 @pytest.mark.skipif(not MODEL.exists(), reason="the shipped model is not in models/")
