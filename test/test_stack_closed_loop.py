@@ -11,7 +11,8 @@ The episodes are ones whose eval outcome does not hang on a fine margin: the shi
 reaches the goal on every one of each scenario's four suite seeds. On a marginal episode (eval
 collides or runs out of time near the goal) the stack's timing decides the outcome either way,
 and a loaded run once failed because the stack reached the goal on two episodes where eval had
-not. (The circles with people are all marginal for the shipped policy, so the circles here are
+not. (The circles with people are marginal for the shipped policy: 7 of the 12 fail on their first
+seed, and the four checked on all four seeds reached the goal on 2 or 3. So the circles here are
 empty and the people are on the straight path.)
 """
 
