@@ -2,6 +2,7 @@
 renderer built from real metadata files (the rays it casts are the metadata's)."""
 
 from __future__ import annotations
+
 import json
 import math
 

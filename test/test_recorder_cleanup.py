@@ -7,10 +7,7 @@ import os
 
 import pytest
 
-
 from ros_harness import ros, unique_domain  # noqa: F401 - ros: the fixture
-
-import rclpy  # noqa: E402
 
 from ratatouille_nodes import recorder as rec  # noqa: E402
 

@@ -8,8 +8,8 @@ optionally ``raw_reflectivity`` (uint8, the sensor's calibrated reflectivity), a
 JSON of each sensor. Without ``index.json`` every ``*.npz`` under the directory is a scan and its
 metadata is the ``metadata`` string stored in the npz.
 
-The default directory is ``real_ouster`` in the data directory kept beside the repository (data kept outside it:
-docs/perception.md says what it holds); it is read, never copied.
+The default directory is ``real_ouster`` in the external data folder, kept beside the repository
+(:func:`external_data_dir`; docs/perception.md says what it holds); it is read, never copied.
 """
 
 from __future__ import annotations
