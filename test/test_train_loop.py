@@ -313,8 +313,13 @@ def test_a_paused_run_writes_its_checkpoint_and_no_final_files(dataset, tmp_path
     assert read_checkpoint(tmp_path / "last.pt")["step"] == 3           # the pause is a checkpoint too
     assert not (tmp_path / "policy.pt").exists() and not (tmp_path / "summary.json").exists()
     assert [r[0] for r in rows_of(tmp_path / "eval.csv")[1:]] == ["1", "2", "3"]
+    first = read_checkpoint(tmp_path / "last.pt")["elapsed_s"]
+    assert first > 0
     summary = train(cfg, dataset, tmp_path, progress=False, stop_at_step=100)   # past the end: the end
     assert summary["steps"] == 6 and summary["finished"] is True and (tmp_path / "policy.pt").exists()
+    assert summary["elapsed_s"] > first            # the wall time of both sittings, not the last one's
+    again = train(cfg, dataset, tmp_path, progress=False)              # a finished run, resumed
+    assert again["elapsed_s"] >= summary["elapsed_s"]
 
 
 def test_resume_after_a_crash_between_checkpoints_matches_a_straight_run(dataset, tmp_path):

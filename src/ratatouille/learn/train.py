@@ -236,7 +236,8 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     optimizer = make_optimizer(cfg, policy.parameters())
     sampler = GlobalBatchSampler(len(train_data), cfg.batch_size, cfg.seed + 1)
     step, best_score, best_state = 0, float("-inf"), copy.deepcopy(policy.state_dict())
-    best_step = 0
+    best_step, t_start = 0, time.perf_counter()
+    elapsed_before = 0.0     # training seconds of earlier sittings, so a resumed run reports its total
 
     # ---- resume -------------------------------------------------------------------------
     last = out / "last.pt"
@@ -252,6 +253,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         torch.set_rng_state(ckpt["torch_rng"])
         step, best_score, best_state = int(ckpt["step"]), float(ckpt["best_score"]), ckpt["best_state_dict"]
         best_step = int(ckpt.get("best_step", 0))
+        elapsed_before = float(ckpt.get("elapsed_s", 0.0))
         log.info("resumed from %s at step %d", last, step)
     if dinfo.main:
         _write_csv(out / "train.csv", TRAIN_HEADER, [], keep_upto=step)
@@ -263,7 +265,8 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         payload = policy_payload(policy, {"preset": cfg.preset, "step": step})
         payload.update(train_config=cfg.to_json(), optimizer=optimizer.state_dict(),
                        sampler=sampler.state_dict(), torch_rng=torch.get_rng_state(), step=step,
-                       best_score=best_score, best_state_dict=best_state, best_step=best_step)
+                       best_score=best_score, best_state_dict=best_state, best_step=best_step,
+                       elapsed_s=elapsed_before + time.perf_counter() - t_start)
         tmp = last.with_name("last.pt.tmp")
         torch.save(payload, tmp)
         tmp.replace(last)
@@ -281,7 +284,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     policy.train()
     bar = tqdm(total=cfg.steps, initial=step, disable=not (progress and dinfo.main),
                desc=f"train {cfg.preset}", dynamic_ncols=True)
-    rows, window, t_start = [], [], time.perf_counter()
+    rows, window = [], []
     data_s = step_s = 0.0
     end = cfg.steps if stop_at_step is None else min(cfg.steps, stop_at_step)
     while step < end:
@@ -309,7 +312,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
 
         if step % cfg.log_every == 0 or step == cfg.steps:
             rows.append([step, sum(window) / len(window), 1e3 * data_s / len(window),
-                         1e3 * step_s / len(window), time.perf_counter() - t_start])
+                         1e3 * step_s / len(window), elapsed_before + time.perf_counter() - t_start])
             bar.set_postfix(loss=f"{rows[-1][1]:.4f}", best=f"{best_score:.4f}")
             window, data_s, step_s = [], 0.0, 0.0
 
@@ -343,7 +346,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     # ---- export -------------------------------------------------------------------------
     summary = {"preset": cfg.preset, "schedule": cfg.schedule, "steps": step, "best_score": best_score,
                "best_step": best_step,
-               "elapsed_s": time.perf_counter() - t_start, "finished": step >= cfg.steps}
+               "elapsed_s": elapsed_before + time.perf_counter() - t_start, "finished": step >= cfg.steps}
     if dinfo.main and step >= cfg.steps:
         final = copy.deepcopy(policy)
         final.load_state_dict(best_state)
