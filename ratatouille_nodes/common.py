@@ -230,6 +230,20 @@ def run_node(make_node: Callable[[], Node], argv: list[str] | None = None,
     return code
 
 
+def in_frame(node: Node, what: str, frame: str, expected: str) -> bool:
+    """Whether a message's header frame is ``expected`` (or unset); logs a throttled error if not.
+
+    A pose, path or track list in another frame would be read as if it were in ``expected``
+    and steer the robot by wrong coordinates, so such a message is ignored; an empty frame is
+    accepted, as some recorders drop it.
+    """
+    if frame and frame != expected:
+        node.get_logger().error(f"{what} in frame '{frame}', expected '{expected}': ignored",
+                                throttle_duration_sec=2.0)
+        return False
+    return True
+
+
 def node_now(node: Node) -> float:
     """The node clock in seconds (sim time with ``use_sim_time``)."""
     return node.get_clock().now().nanoseconds * 1e-9

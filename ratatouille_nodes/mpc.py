@@ -24,7 +24,7 @@ from ratatouille.core.paths import PathPolyline
 from ratatouille.sim.config import SimConfig
 from ratatouille.sim.mpc import PathTrackingMPC
 
-from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare_config, run_node
+from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, declare_config, in_frame, run_node
 
 
 @dataclass(frozen=True)
@@ -43,6 +43,8 @@ class MPCParams:
         Cruise speed along the path, m/s.
     v_max, omega_max : float
         Command limits, m/s and rad/s (the simulated robot's, :class:`SimConfig`).
+    world_frame : str
+        The frame of the pose and the path; a message in another frame is ignored (logged).
     pose_topic, path_topic, command_topic : str
     """
 
@@ -52,6 +54,7 @@ class MPCParams:
     v_ref: float = 1.0
     v_max: float = 1.0
     omega_max: float = 1.0
+    world_frame: str = "world"
     pose_topic: str = topics.LOCALISED_POSE
     path_topic: str = topics.TAUGHT_PATH
     command_topic: str = topics.MPC_COMMAND
@@ -92,6 +95,8 @@ class MPCNode(Node):
         self.create_timer(1.0 / p.rate_hz, self._on_timer)
 
     def _on_path(self, msg: PathMsg) -> None:
+        if not in_frame(self, "taught path", msg.header.frame_id, self.p.world_frame):
+            return
         try:
             view = TrackerView(polyline_of_path(msg))
         except ValueError as exc:
@@ -108,6 +113,8 @@ class MPCNode(Node):
         self.get_logger().info(f"taught path: {len(msg.poses)} poses, {self.view.path.length:.1f} m")
 
     def _on_pose(self, msg: Odometry) -> None:
+        if not in_frame(self, "localised pose", msg.header.frame_id, self.p.world_frame):
+            return
         pose = pose_of_odometry(msg)
         if not np.all(np.isfinite(pose)):
             self.get_logger().error("non-finite localised pose ignored", throttle_duration_sec=1.0)

@@ -39,7 +39,8 @@ from ratatouille.core.messages import (policy_state_to_msg, polyline_of_path, po
                                        tracks_of_msg, twist_values)
 from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 
-from .common import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, ParameterError, declare_config, node_now, run_node
+from .common import (LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS, ParameterError, declare_config, in_frame, node_now,
+                     run_node)
 
 
 @dataclass(frozen=True)
@@ -97,11 +98,7 @@ class StateNode(Node):
         return t if t > 0 else node_now(self)
 
     def _check_frame(self, what: str, frame: str) -> bool:
-        if frame and frame != self.p.world_frame:
-            self.get_logger().error(f"{what} in frame '{frame}', expected '{self.p.world_frame}': ignored",
-                                    throttle_duration_sec=2.0)
-            return False
-        return True
+        return in_frame(self, what, frame, self.p.world_frame)
 
     def _on_path(self, msg: PathMsg) -> None:
         if not self._check_frame("taught path", msg.header.frame_id):

@@ -106,3 +106,28 @@ def test_a_path_after_the_pose_is_tracked_from_that_pose(ros):
         np.testing.assert_allclose([cmd.linear.x, cmd.angular.z], expected, atol=1e-9)
     finally:
         node.destroy_node()
+
+
+def test_a_pose_or_path_in_another_frame_is_ignored(ros):
+    """A pose in the odometry frame (or a path in the robot's) would be tracked as if it were in
+    the map frame: the node ignores it, so without a map-frame pose it stops."""
+    rclpy.init()
+    node = MPCNode()
+    try:
+        stamp = node.get_clock().now().to_msg()
+        wrong_path = path_message()
+        wrong_path.header.frame_id = "base_link"
+        node._on_path(wrong_path)
+        assert node.view is None
+        node._on_path(path_message())
+        wrong_pose = odometry(stamp)
+        wrong_pose.header.frame_id = "odom"
+        node._on_pose(wrong_pose)
+        assert node.pose is None
+        cmd = node.command()
+        assert (cmd.linear.x, cmd.angular.z) == (0.0, 0.0)       # no map-frame pose: stop
+        node._on_pose(odometry(stamp))
+        cmd = node.command()
+        np.testing.assert_allclose([cmd.linear.x, cmd.angular.z], tracker_command_at_pose(), atol=1e-9)
+    finally:
+        node.destroy_node()
