@@ -237,8 +237,14 @@ def main(argv=None) -> int:
         commit = commit_file.read_text().strip() if commit_file.exists() else "?"
         t0 = time.perf_counter()
         print(f"[mutation] {name}: mutating {module}, tests {' '.join(tests)}", flush=True)
+        # Each mutant's pytest run keeps its tmp_path trees (pytest keeps the last three, some
+        # 460 MB each for the DDS tests): under this module's copy, and removed when it is done.
+        temp_root = work / ".pytest-tmp"
+        temp_root.mkdir(exist_ok=True)
         subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.children)], cwd=work,
-                       env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                       env={**env, "PYTEST_DEBUG_TEMPROOT": str(temp_root)},
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        shutil.rmtree(temp_root, ignore_errors=True)
         found = results(work)
         counts: dict[str, int] = {}
         for status in found.values():
