@@ -31,6 +31,9 @@ runs:
   - {name: ratatouille_s2,     preset: ratatouille,     data: expert100k, seed: 2}
   - {name: base_s2,            preset: base,            data: expert100k, seed: 2}
   - {name: no_perturbation_s0, preset: no_perturbation, data: expert100k, seed: 0}
+  # Ratatouille's imitation error is about 1.5x Base's on the training states (omega, mean |error|):
+  # whether cpu_long's weight decay (0.0833, 17x the paper's 5e-3 per step) causes it.
+  - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
   - {name: no_flip_s0,         preset: no_flip,         data: expert100k, seed: 0}
   - {name: adam_s0,            preset: adam,            data: expert100k, seed: 0}
   - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}

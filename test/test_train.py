@@ -5,6 +5,7 @@ import os
 import socket
 import subprocess
 import sys
+from dataclasses import replace
 
 import pytest
 import torch
@@ -121,6 +122,10 @@ def test_presets_keep_paper_ratios_and_ablate_one_thing():
         (False, False, "adam", 0.0, "continuous", 1)
     assert make_config("discrete").policy.head == "discrete"
     assert make_config("path_embedding_128").policy.path_embed_dim == 128
+    # the paper's weight decay beats the schedule's, and nothing else changes
+    long, paper_wd = make_config("ratatouille", "cpu_long"), make_config("paper_weight_decay", "cpu_long")
+    assert (long.weight_decay, paper_wd.weight_decay) == (0.0833, 0.005)
+    assert replace(paper_wd, preset="ratatouille", weight_decay=long.weight_decay) == long
     assert [make_config(f"h{h}").policy.horizon for h in range(1, 6)] == [1, 2, 3, 4, 5]
 
 
