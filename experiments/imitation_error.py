@@ -1,0 +1,95 @@
+"""How closely each study-v2 policy imitates the expert, and how mirror-symmetric it is.
+
+For every finished run of ``experiments/study_v2.yaml`` (its ``runs/study_v2/<name>/policy.pt``):
+
+* the first action of the decoded chunk against the expert's, on a seeded sample of the
+  run's training states (``--samples``, the same indices for every run): mean and median
+  |omega error| and |v error|; training states, so this measures fit, not generalisation;
+* the mirror asymmetry: omega(s) + omega(flip(s)), which is 0 for a policy that turns left in
+  a mirrored scene exactly as much as it turns right in the original (flip augmentation
+  trains towards it);
+* the outcomes of its ``suite27_x10`` episodes by path shape (from the per-episode file).
+
+Writes ``experiments/results/v2/imitation_error.json`` and prints a table; docs/results.md's
+discussion (experiments/discussion_v2.md) cites it.
+
+    OMP_NUM_THREADS=1 python experiments/imitation_error.py [--samples 4096]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "experiments" / "study_v2.yaml"
+
+
+def fit_figures(policy, data, idx: torch.Tensor) -> dict:
+    """Imitation error and mirror asymmetry of ``policy`` on the states ``idx`` of ``data``."""
+    states, target, _ = data.batch(idx, policy.config.horizon)
+    first = policy.predict_action_chunk(states)[:, 0].numpy()
+    mirrored = policy.predict_action_chunk(states.flipped(torch.ones(len(idx), dtype=torch.bool)))[:, 0].numpy()
+    expert = target[:, 0].numpy()
+    omega_err, v_err = np.abs(first[:, 1] - expert[:, 1]), np.abs(first[:, 0] - expert[:, 0])
+    asym = np.abs(first[:, 1] + mirrored[:, 1])
+    return {"omega_abs_error_mean": float(omega_err.mean()), "omega_abs_error_median": float(np.median(omega_err)),
+            "v_abs_error_mean": float(v_err.mean()), "v_abs_error_median": float(np.median(v_err)),
+            "mirror_asymmetry_median": float(np.median(asym)), "mirror_asymmetry_p90": float(np.quantile(asym, 0.9))}
+
+
+def outcomes_by_shape(per_episode: Path) -> dict:
+    """``suite27_x10`` outcome counts per path shape (straight, circle_cw, circle_ccw)."""
+    counts: dict[str, Counter] = {}
+    for ep in json.loads(per_episode.read_text())["episodes"]:
+        shape = ep["scenario"].rsplit("_s", 1)[0]
+        counts.setdefault(shape, Counter())[ep["outcome"]] += 1
+    return {shape: dict(sorted(c.items())) for shape, c in sorted(counts.items())}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--samples", type=int, default=4096, help="training states scored per run")
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(1)
+    from ratatouille.learn.dataset import DemoDataset
+    from ratatouille.policy.checkpoint import load_policy
+
+    study = yaml.safe_load(STUDY.read_text())
+    work, results = ROOT / study["work"], ROOT / study["results"]
+    datasets: dict[str, DemoDataset] = {}
+    rows = {}
+    for run in study["runs"]:
+        checkpoint = work / run["name"] / "policy.pt"
+        data_path = work / "data" / f"{run['data']}.npz"
+        if not checkpoint.exists() or not data_path.exists():
+            continue
+        if run["data"] not in datasets:
+            datasets[run["data"]] = DemoDataset.load(data_path)
+        data = datasets[run["data"]]
+        idx = torch.from_numpy(np.random.default_rng(args.seed).choice(len(data), args.samples, replace=False))
+        row = {"preset": run["preset"], "samples": args.samples, **fit_figures(load_policy(checkpoint), data, idx)}
+        per_episode = results / "evals" / f"{run['name']}__suite27_x10.json"
+        if per_episode.exists():
+            row["suite27_x10_outcomes"] = outcomes_by_shape(per_episode)
+        rows[run["name"]] = row
+        print(f"{run['name']:<20} |omega err| mean {row['omega_abs_error_mean']:.4f} median "
+              f"{row['omega_abs_error_median']:.4f}  |v err| mean {row['v_abs_error_mean']:.4f}  "
+              f"mirror asymmetry median {row['mirror_asymmetry_median']:.4f} p90 {row['mirror_asymmetry_p90']:.4f}",
+              flush=True)
+    out = results / "imitation_error.json"
+    out.write_text(json.dumps(rows, indent=1) + "\n")
+    print(f"wrote {out.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
