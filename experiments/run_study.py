@@ -85,7 +85,11 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         if spec.get("generated_train"):
             from ratatouille.sim.generator import generate
             extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0))
-        stats = collect(spec["driver"], load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
+        driver = spec["driver"]
+        if driver == "mix" and spec.get("mix"):           # the mix with its own thresholds
+            from ratatouille.sim.drivers import MixConfig
+            driver = MixConfig(**spec["mix"])
+        stats = collect(driver, load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
                         seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
                         extra=extra, progress_bar=True,
                         shard_dir=WORK / "data" / f"{name}_shards" if extra else None)

@@ -10,7 +10,8 @@ import torch
 
 from ratatouille.core.chunk_execution import ChunkExecutionConfig, ChunkExecutor
 from ratatouille.core.state import StateConfig
-from ratatouille.sim.drivers import ExpertDriver, MixDriver, MPCDriver, PolicyDriver, PolicySpec, make_driver
+from ratatouille.sim.drivers import (ExpertDriver, MixConfig, MixDriver, MPCDriver, PolicyDriver, PolicySpec,
+                                     make_driver)
 from ratatouille.sim.evaluate import run_episodes, run_parallel
 from ratatouille.sim.metrics import summarize
 from ratatouille.sim.scenarios import Scenario, episodes, load_scenarios
@@ -45,6 +46,23 @@ def test_mix_hands_the_joystick_back_and_forth():
     assert 0.05 < r.expert_share < 0.6  # MPC most of the lap, the expert around the person
     assert src[0] == 0 and src[-1] == 0  # MPC at both ends, the expert in between
     assert np.any(src == 1)
+
+
+def test_a_higher_take_cost_hands_the_expert_less_and_a_mix_config_travels_to_workers():
+    """The takeover threshold is a knob of the expert share (study v2 tunes the mix to the paper's
+    27 %), and a MixConfig is a picklable driver spec: worker processes run its thresholds (one
+    never met leaves the human-blind MPC driving into the person)."""
+    sc = Scenario("block", PATHS[0], static=1, static_positions=[[4.0, 0.0]], seeds=[3])
+    outcomes = {}
+    for take in (1.5, 1e9):
+        cfg = MixConfig(take_cost=take)
+        assert pickle.loads(pickle.dumps(cfg)) == cfg
+        res, _ = run_parallel(cfg, [(sc, 3), (sc, 4)], workers=2)
+        outcomes[take] = [(r.outcome, r.expert_share) for r in res]
+    assert all(o == "goal" and share > 0.05 for o, share in outcomes[1.5])
+    assert all(o == "collision" and share == 0.0 for o, share in outcomes[1e9])   # the MPC alone
+    with pytest.raises(ValueError, match="take_cost >= release_cost"):
+        MixConfig(take_cost=0.2, release_cost=0.5)
 
 
 @pytest.mark.slow

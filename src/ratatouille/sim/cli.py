@@ -218,7 +218,11 @@ def cmd_collect(args: argparse.Namespace) -> int:
         from .generator import generate
         extra = generate("train", args.generated_train, first=args.generated_first)
     scenarios = load_scenarios(args.scenarios) if args.repeats > 0 else []
-    stats = collect(args.driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
+    driver = args.driver
+    if driver == "mix":
+        from .drivers import MixConfig
+        driver = MixConfig(args.take_cost, args.release_cost, args.release_steps)
+    stats = collect(driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
                     no_cw=args.no_cw, workers=args.workers, max_horizon=args.max_horizon,
                     success_only=args.success_only, progress_bar=not args.no_progress, extra=extra,
                     shard_dir=args.shards, shard_episodes=args.shard_episodes)
@@ -273,6 +277,14 @@ def add_subcommands(sub) -> None:
 
     p = sub.add_parser("collect", help="simulated demonstrations into a dataset file")
     p.add_argument("--driver", choices=("expert", "mix"), default="mix")
+    from .drivers import MixConfig
+    mix = MixConfig()
+    p.add_argument("--take-cost", type=float, default=mix.take_cost,
+                   help="mix: the expert takes over when the humans' cost of the MPC's plan exceeds this "
+                        "(higher: fewer expert actions)")
+    p.add_argument("--release-cost", type=float, default=mix.release_cost,
+                   help="mix: ... and hands back once that cost stays below this")
+    p.add_argument("--release-steps", type=int, default=mix.release_steps, help="mix: ... for this many steps")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
     p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")
     p.add_argument("--generated-train", type=int, default=0, metavar="N",

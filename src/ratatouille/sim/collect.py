@@ -17,6 +17,7 @@ import numpy as np
 from ratatouille.core.sources import SOURCE_EXPERT
 from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
+from .drivers import MixConfig
 from .evaluate import run_parallel
 from .scenarios import Scenario
 
@@ -41,7 +42,9 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
 
     Parameters
     ----------
-    driver : {"expert", "mix"}
+    driver : {"expert", "mix"} or MixConfig
+        A :class:`~ratatouille.sim.drivers.MixConfig` runs the mix with its thresholds ("mix":
+        the defaults).
     scenarios : list of Scenario
         Scenario types; their seeds are replaced by ``repeats`` fresh ones (see module doc)
         unless ``fresh`` is False, when each listed seed is one episode.
@@ -64,8 +67,8 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
         Counts: episodes run and kept, samples, the share of expert actions,
         outcomes, and the output path.
     """
-    if driver not in ("expert", "mix"):
-        raise ValueError(f"collect needs driver 'expert' or 'mix', got {driver!r}")
+    if not isinstance(driver, MixConfig) and driver not in ("expert", "mix"):
+        raise ValueError(f"collect needs driver 'expert', 'mix' or a MixConfig, got {driver!r}")
     if repeats < 1 or shard_episodes < 1:
         raise ValueError("repeats and shard_episodes must be >= 1")
     typed = [sc for sc in scenarios if not (no_cw and sc.clockwise)]

@@ -108,6 +108,16 @@ class MixConfig:
     release_cost: float = 0.5
     release_steps: int = 4
 
+    def __post_init__(self) -> None:
+        if not (self.take_cost >= self.release_cost >= 0.0):
+            raise ValueError(f"the mix needs take_cost >= release_cost >= 0, got {self.take_cost} and "
+                             f"{self.release_cost}")
+        if self.release_steps < 1:
+            raise ValueError(f"release_steps must be >= 1, got {self.release_steps}")
+
+    def __str__(self) -> str:
+        return f"mix(take {self.take_cost:g}, release {self.release_cost:g} for {self.release_steps} steps)"
+
 
 class _MixState:
     def __init__(self, world: World, expert_cfg: ExpertConfig):
@@ -266,8 +276,8 @@ class PolicySpec:
 
 
 def make_driver(spec) -> Driver:
-    """A driver from a picklable spec: "mpc", "expert", "mix", a checkpoint path, a
-    :class:`PolicySpec`, or a policy object (policies run receding horizon unless a PolicySpec
+    """A driver from a picklable spec: "mpc", "expert", "mix", a :class:`MixConfig` (the mix with
+    those thresholds), a checkpoint path, a :class:`PolicySpec`, or a policy object (policies run receding horizon unless a PolicySpec
     says otherwise)."""
     if isinstance(spec, Driver):
         return spec
@@ -281,6 +291,8 @@ def make_driver(spec) -> Driver:
         return ExpertDriver()
     if spec == "mix":
         return MixDriver()
+    if isinstance(spec, MixConfig):
+        return MixDriver(mix=spec)
     if isinstance(spec, (str, Path)):
         if not Path(spec).exists():
             raise ValueError(f"driver {spec!r} is neither one of {DRIVERS} nor an existing checkpoint")
