@@ -313,13 +313,47 @@ def test_a_paused_run_writes_its_checkpoint_and_no_final_files(dataset, tmp_path
     assert read_checkpoint(tmp_path / "last.pt")["step"] == 3           # the pause is a checkpoint too
     assert not (tmp_path / "policy.pt").exists() and not (tmp_path / "summary.json").exists()
     assert [r[0] for r in rows_of(tmp_path / "eval.csv")[1:]] == ["1", "2", "3"]
-    first = read_checkpoint(tmp_path / "last.pt")["elapsed_s"]
-    assert first > 0
     summary = train(cfg, dataset, tmp_path, progress=False, stop_at_step=100)   # past the end: the end
     assert summary["steps"] == 6 and summary["finished"] is True and (tmp_path / "policy.pt").exists()
-    assert summary["elapsed_s"] > first            # the wall time of both sittings, not the last one's
-    again = train(cfg, dataset, tmp_path, progress=False)              # a finished run, resumed
-    assert again["elapsed_s"] >= summary["elapsed_s"]
+
+
+def test_elapsed_time_adds_up_over_sittings_and_says_when_it_cannot(dataset, tmp_path):
+    import time
+    cfg = cfg_of(checkpoint_every=2, log_every=1)
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=3)
+    ckpt = torch.load(tmp_path / "last.pt", weights_only=False)
+    ckpt["elapsed_s"] = 1000.0                      # as if the first sitting had taken 1000 s
+    torch.save(ckpt, tmp_path / "last.pt")
+    t0 = time.perf_counter()
+    summary = train(cfg, dataset, tmp_path, progress=False)
+    wall = time.perf_counter() - t0
+    assert 1000.0 < summary["elapsed_s"] <= 1000.0 + wall and "elapsed_partial" not in summary
+    rows = rows_of(tmp_path / "train.csv")[1:]
+    assert all(float(r[4]) > 1000.0 for r in rows if int(r[0]) > 3)
+    assert all(float(r[4]) < 1000.0 for r in rows if int(r[0]) <= 3)
+    # a checkpoint from before elapsed times were recorded: the total is this sitting's, and says so
+    run = tmp_path / "old"
+    train(cfg, dataset, run, progress=False, stop_at_step=3)
+    ckpt = torch.load(run / "last.pt", weights_only=False)
+    del ckpt["elapsed_s"]
+    torch.save(ckpt, run / "last.pt")
+    assert train(cfg, dataset, run, progress=False)["elapsed_partial"] is True
+
+
+def test_rows_logged_after_the_last_evaluation_survive_a_pause(dataset, tmp_path):
+    cfg = cfg_of(eval_every=3, perturb_period=3, log_every=1, checkpoint_every=100)
+    train(cfg, dataset, tmp_path, progress=False, stop_at_step=2)        # no evaluation yet
+    train(cfg, dataset, tmp_path, progress=False)
+    assert [r[0] for r in rows_of(tmp_path / "train.csv")[1:]] == ["1", "2", "3", "4", "5", "6"]
+
+
+def test_a_second_trainer_on_the_same_run_directory_is_refused(dataset, tmp_path):
+    import fcntl
+    with (tmp_path / ".train.lock").open("w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)          # a trainer of this directory runs
+        with pytest.raises(RuntimeError, match="another training process"):
+            train(cfg_of(), dataset, tmp_path, progress=False)
+    assert train(cfg_of(), dataset, tmp_path, progress=False)["finished"]   # released: it trains
 
 
 def test_resume_after_a_crash_between_checkpoints_matches_a_straight_run(dataset, tmp_path):
@@ -635,12 +669,13 @@ def test_train_csv_by_hand_with_a_fixed_clock_and_a_frozen_network(dataset, tmp_
             losses.append(float(policy.loss(states, target, mask)))
     rows = [[float(x) for x in r] for r in rows_of(tmp_path / "train.csv")[1:]]
     # Clock readings: t_start = 0; each step reads t0, t1, t2 (data 1 s, step 2 s); a logged row reads
-    # the clock once more (elapsed). Steps 1-4: readings 1..12, row at 13; steps 5-6: 14..19, row at 20.
+    # the clock once more (elapsed). Steps 1-4: readings 1..12, row at 13; steps 5-6: 14..19, row at 20;
+    # the final checkpoint records its elapsed time at 21, the summary at 22.
     assert [r[0] for r in rows] == [4, 6]
     assert rows[0][1] == pytest.approx(sum(losses[:4]) / 4, rel=1e-5)
     assert rows[1][1] == pytest.approx(sum(losses[4:]) / 2, rel=1e-5)
     assert [r[2:] for r in rows] == [[1000.0, 2000.0, 13.0], [1000.0, 2000.0, 20.0]]
-    assert summary["elapsed_s"] == 21.0
+    assert summary["elapsed_s"] == 22.0
 
 
 def test_elapsed_times_are_within_the_wall_time(dataset, tmp_path):

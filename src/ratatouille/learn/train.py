@@ -160,6 +160,23 @@ def flip_batch(states: StateBatch, target: torch.Tensor, which: torch.Tensor) ->
     return states.flipped(which), _flip_targets(target, which)
 
 
+def _lock_run_dir(out: Path):
+    """Hold an exclusive lock on ``out`` for this process (released when it ends).
+
+    Two trainers on one run directory (a second study runner, say) would interleave their rows
+    and overwrite each other's checkpoints; the second one is refused instead.
+    """
+    import fcntl
+
+    handle = (out / ".train.lock").open("w")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.close()
+        raise RuntimeError(f"{out}: another training process is writing to this run directory") from None
+    return handle
+
+
 def _write_csv(path: Path, header: list[str], rows: list[list], keep_upto: int | None = None) -> None:
     """Append rows; with ``keep_upto`` first drop rows past that step (exact resume)."""
     if keep_upto is not None and path.exists():
@@ -201,8 +218,10 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     # ---- set-up -------------------------------------------------------------------------
     dinfo = setup_distributed()
     out = Path(out_dir)
+    run_lock = None
     if dinfo.main:
         out.mkdir(parents=True, exist_ok=True)
+        run_lock = _lock_run_dir(out)
         (out / "config.json").write_text(json.dumps(cfg.to_dict(), indent=2, sort_keys=True))
     if cfg.batch_size % dinfo.world:
         raise ValueError(f"batch_size {cfg.batch_size} is not divisible by {dinfo.world} ranks")
@@ -237,7 +256,9 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     sampler = GlobalBatchSampler(len(train_data), cfg.batch_size, cfg.seed + 1)
     step, best_score, best_state = 0, float("-inf"), copy.deepcopy(policy.state_dict())
     best_step, t_start = 0, time.perf_counter()
-    elapsed_before = 0.0     # training seconds of earlier sittings, so a resumed run reports its total
+    # Seconds of earlier sittings (training, evaluation and saving), so a resumed run reports its
+    # total; a checkpoint written before it was recorded leaves the total partial (flagged).
+    elapsed_before, elapsed_partial = 0.0, False
 
     # ---- resume -------------------------------------------------------------------------
     last = out / "last.pt"
@@ -253,7 +274,10 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         torch.set_rng_state(ckpt["torch_rng"])
         step, best_score, best_state = int(ckpt["step"]), float(ckpt["best_score"]), ckpt["best_state_dict"]
         best_step = int(ckpt.get("best_step", 0))
+        elapsed_partial = "elapsed_s" not in ckpt and step > 0
         elapsed_before = float(ckpt.get("elapsed_s", 0.0))
+        if elapsed_partial:
+            log.warning("%s records no elapsed time: elapsed_s will count this sitting only", last)
         log.info("resumed from %s at step %d", last, step)
     if dinfo.main:
         _write_csv(out / "train.csv", TRAIN_HEADER, [], keep_upto=step)
@@ -339,6 +363,9 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
                 rows = []
 
         if step % cfg.checkpoint_every == 0 or step == end:
+            if dinfo.main and rows:      # the rows since the last evaluation must survive a pause
+                _write_csv(out / "train.csv", TRAIN_HEADER, rows)
+                rows = []
             save_training_checkpoint()
         bar.update(1)
     bar.close()
@@ -347,6 +374,8 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     summary = {"preset": cfg.preset, "schedule": cfg.schedule, "steps": step, "best_score": best_score,
                "best_step": best_step,
                "elapsed_s": elapsed_before + time.perf_counter() - t_start, "finished": step >= cfg.steps}
+    if elapsed_partial:
+        summary["elapsed_partial"] = True
     if dinfo.main and step >= cfg.steps:
         final = copy.deepcopy(policy)
         final.load_state_dict(best_state)
@@ -362,5 +391,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     if dinfo.world > 1:
         dist.barrier()
         dist.destroy_process_group()
+    if run_lock is not None:
+        run_lock.close()
     return summary
 
