@@ -10,9 +10,11 @@ stderr, ``NODE: refusing to start: PARAM: reason``, and exit code 2.
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import sys
+import time
 from dataclasses import MISSING, fields, is_dataclass
 from typing import Any, Callable, Mapping
 
@@ -230,18 +232,28 @@ def run_node(make_node: Callable[[], Node], argv: list[str] | None = None,
     return code
 
 
+FRAME_ERROR_PERIOD_S = 2.0   # the wrong-frame error of one input is logged at most this often
+
+
 def in_frame(node: Node, what: str, frame: str, expected: str) -> bool:
-    """Whether a message's header frame is ``expected`` (or unset); logs a throttled error if not.
+    """Whether a message's header frame is ``expected`` (or unset); logs an error if not.
 
     A pose, path or track list in another frame would be read as if it were in ``expected``
-    and steer the robot by wrong coordinates, so such a message is ignored; an empty frame is
-    accepted, as some recorders drop it.
+    and steer the robot by wrong coordinates, so the caller ignores such a message; an empty
+    frame is accepted, as some recorders drop it. The error is throttled per ``what`` (rclpy's
+    own throttle is per call site, and this is one site for every input): a one-off latched
+    path rejected just after a pose is still logged.
     """
-    if frame and frame != expected:
-        node.get_logger().error(f"{what} in frame '{frame}', expected '{expected}': ignored",
-                                throttle_duration_sec=2.0)
-        return False
-    return True
+    if not frame or frame == expected:
+        return True
+    last = getattr(node, "_frame_error_times", None)
+    if last is None:
+        last = node._frame_error_times = {}
+    now = time.monotonic()
+    if now - last.get(what, -math.inf) >= FRAME_ERROR_PERIOD_S:
+        last[what] = now
+        node.get_logger().error(f"{what} in frame '{frame}', expected '{expected}': ignored")
+    return False
 
 
 def node_now(node: Node) -> float:

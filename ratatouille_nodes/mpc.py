@@ -96,6 +96,7 @@ class MPCNode(Node):
 
     def _on_path(self, msg: PathMsg) -> None:
         if not in_frame(self, "taught path", msg.header.frame_id, self.p.world_frame):
+            self.view = None       # a new route was meant: never keep tracking the old one
             return
         try:
             view = TrackerView(polyline_of_path(msg))

@@ -102,6 +102,7 @@ class StateNode(Node):
 
     def _on_path(self, msg: PathMsg) -> None:
         if not self._check_frame("taught path", msg.header.frame_id):
+            self.assembler.set_path(None)     # a new route was meant: never keep the old one
             return
         try:
             path = polyline_of_path(msg)

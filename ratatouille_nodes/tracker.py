@@ -32,7 +32,7 @@ from ratatouille.core import topics
 from ratatouille.core.messages import pose_of_odometry, split_seconds, stamp_seconds
 from ratatouille.runtime.tracking import HumanTracker, TrackerConfig
 
-from .common import RELIABLE_QOS, SENSOR_QOS, declare_config, node_now, run_node
+from .common import RELIABLE_QOS, SENSOR_QOS, declare_config, in_frame, node_now, run_node
 
 
 @dataclass(frozen=True)
@@ -73,6 +73,9 @@ class TrackerNode(Node):
         return t if t > 0 else node_now(self)
 
     def _on_odometry(self, msg: Odometry) -> None:
+        # Tracks are published in frame_id: a pose in another frame would put them there unlabelled.
+        if not in_frame(self, "localised pose", msg.header.frame_id, self.p.frame_id):
+            return
         pose = pose_of_odometry(msg)
         if not np.all(np.isfinite(pose)):
             self.get_logger().error("non-finite localised pose ignored", throttle_duration_sec=2.0)
