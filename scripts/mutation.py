@@ -83,7 +83,9 @@ def prepare(name: str, module: str, tests: list[str]) -> Path:
         f.write("\n[tool.mutmut]\n")
         f.write(f"source_paths = [{json.dumps(module)}]\n")
         f.write(f"pytest_add_cli_args_test_selection = {json.dumps(tests)}\n")
-        f.write('pytest_add_cli_args = ["-p", "no:cacheprovider", "-x", "-q"]\n')
+        # A passed test's tmp_path is deleted inside the run itself (works under mutmut's fork too).
+        f.write('pytest_add_cli_args = ["-p", "no:cacheprovider", "-x", "-q", "-o", '
+                '"tmp_path_retention_policy=failed"]\n')
         # A mutant that loops forever is stopped after 2x its tests' CPU time (mutmut's default, 30x,
         # spends hours on the trainer's minutes-long tests); it counts as "other", neither killed nor survived.
         f.write("timeout_multiplier = 1.0\n")
@@ -237,14 +239,17 @@ def main(argv=None) -> int:
         commit = commit_file.read_text().strip() if commit_file.exists() else "?"
         t0 = time.perf_counter()
         print(f"[mutation] {name}: mutating {module}, tests {' '.join(tests)}", flush=True)
-        # Each mutant's pytest run keeps its tmp_path trees (pytest keeps the last three, some
-        # 460 MB each for the DDS tests): under this module's copy, and removed when it is done.
+        # mutmut ends each forked pytest run with os._exit, so pytest never prunes its numbered
+        # tmp_path trees and every mutant's stays (hundreds of MB for the trainer's tests). They go
+        # under this module's copy and are removed when it is done, or interrupted.
         temp_root = work / ".pytest-tmp"
         temp_root.mkdir(exist_ok=True)
-        subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.children)], cwd=work,
-                       env={**env, "PYTEST_DEBUG_TEMPROOT": str(temp_root)},
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        shutil.rmtree(temp_root, ignore_errors=True)
+        try:
+            subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(args.children)],
+                           cwd=work, env={**env, "PYTEST_DEBUG_TEMPROOT": str(temp_root)},
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        finally:
+            shutil.rmtree(temp_root, ignore_errors=True)
         found = results(work)
         counts: dict[str, int] = {}
         for status in found.values():
