@@ -3,14 +3,18 @@
 For every finished run of ``experiments/study_v2.yaml`` (its ``runs/study_v2/<name>/policy.pt``):
 
 * the first action of the decoded chunk against the expert's, on a seeded sample of the
-  run's training states (``--samples``, the same indices for every run): mean and median
-  |omega error| and |v error|; training states, so this measures fit, not generalisation;
+  run's training states (``--samples``; the episodes its trainer kept for training, by the
+  run's own seed and validation share): mean and median |omega error| and |v error|; training
+  states, so this measures fit, not generalisation;
 * the mirror asymmetry: omega(s) + omega(flip(s)), which is 0 for a policy that turns left in
   a mirrored scene exactly as much as it turns right in the original (flip augmentation
   trains towards it);
 * the outcomes of its ``suite27_x10`` episodes by path shape (from the per-episode file).
 
-Writes ``experiments/results/v2/imitation_error.json`` and prints a table; docs/results.md's
+Each run is scored twice: its exported ``policy.pt`` (the best on validation) and the network
+of its last step (``last.pt``), so an earlier export cannot explain a gap. Writes
+``experiments/results/v2/imitation_error.json`` (merged into what is there, so a checkout
+without the run directories keeps the recorded figures) and prints a table; docs/results.md's
 discussion (experiments/discussion_v2.md) cites it.
 
     OMP_NUM_THREADS=1 python experiments/imitation_error.py [--samples 4096]
@@ -32,6 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "experiments" / "study_v2.yaml"
 
 
+@torch.inference_mode()
 def fit_figures(policy, data, idx: torch.Tensor) -> dict:
     """Imitation error and mirror asymmetry of ``policy`` on the states ``idx`` of ``data``."""
     states, target, _ = data.batch(idx, policy.config.horizon)
@@ -63,31 +68,45 @@ def main(argv: list[str] | None = None) -> int:
     from ratatouille.learn.dataset import DemoDataset
     from ratatouille.policy.checkpoint import load_policy
 
+    from ratatouille.policy.checkpoint import build_from_payload, read_checkpoint
+
     study = yaml.safe_load(STUDY.read_text())
     work, results = ROOT / study["work"], ROOT / study["results"]
+    out = results / "imitation_error.json"
+    rows = json.loads(out.read_text()) if out.exists() else {}
     datasets: dict[str, DemoDataset] = {}
-    rows = {}
+    scored = 0
     for run in study["runs"]:
-        checkpoint = work / run["name"] / "policy.pt"
+        checkpoint, last = work / run["name"] / "policy.pt", work / run["name"] / "last.pt"
         data_path = work / "data" / f"{run['data']}.npz"
         if not checkpoint.exists() or not data_path.exists():
             continue
         if run["data"] not in datasets:
             datasets[run["data"]] = DemoDataset.load(data_path)
-        data = datasets[run["data"]]
+        cfg = json.loads((work / run["name"] / "config.json").read_text())      # what the trainer ran
+        data, _ = datasets[run["data"]].split_by_episode(cfg["val_fraction"], cfg["seed"])   # its split
         idx = torch.from_numpy(np.random.default_rng(args.seed).choice(len(data), args.samples, replace=False))
-        row = {"preset": run["preset"], "samples": args.samples, **fit_figures(load_policy(checkpoint), data, idx)}
+        row = {"preset": run["preset"], "samples": args.samples, "states": "training split",
+               **fit_figures(load_policy(checkpoint), data, idx)}
+        if last.exists():
+            payload = read_checkpoint(last)
+            row["last_step"] = int(payload["step"])
+            row["last"] = fit_figures(build_from_payload(payload, str(last)), data, idx)
         per_episode = results / "evals" / f"{run['name']}__suite27_x10.json"
         if per_episode.exists():
             row["suite27_x10_outcomes"] = outcomes_by_shape(per_episode)
         rows[run["name"]] = row
-        print(f"{run['name']:<20} |omega err| mean {row['omega_abs_error_mean']:.4f} median "
+        scored += 1
+        last_err = f"  (last step: {row['last']['omega_abs_error_mean']:.4f})" if "last" in row else ""
+        print(f"{run['name']:<20} |omega err| mean {row['omega_abs_error_mean']:.4f}{last_err} median "
               f"{row['omega_abs_error_median']:.4f}  |v err| mean {row['v_abs_error_mean']:.4f}  "
               f"mirror asymmetry median {row['mirror_asymmetry_median']:.4f} p90 {row['mirror_asymmetry_p90']:.4f}",
               flush=True)
-    out = results / "imitation_error.json"
+    if not scored:
+        print(f"no finished run with its data under {work.relative_to(ROOT)}: {out.relative_to(ROOT)} left as it is")
+        return 1
     out.write_text(json.dumps(rows, indent=1) + "\n")
-    print(f"wrote {out.relative_to(ROOT)}")
+    print(f"wrote {out.relative_to(ROOT)} ({scored} runs scored now)")
     return 0
 
 

@@ -28,15 +28,17 @@ runs:
   - {name: scand_s0,           preset: scand,           data: expert100k, seed: 0}
   - {name: ratatouille_s1,     preset: ratatouille,     data: expert100k, seed: 1}
   - {name: base_s1,            preset: base,            data: expert100k, seed: 1}
+  # The ablations that can tell why Ratatouille trails Base (experiments/discussion_v2.md) before
+  # the third seeds.
+  - {name: no_perturbation_s0, preset: no_perturbation, data: expert100k, seed: 0}
+  # Ratatouille's imitation error is about 1.4x Base's on the training states (omega, mean |error|):
+  # whether cpu_long's weight decay (0.0833: 17x the paper's 5e-3 coefficient) causes it.
+  - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
+  - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
   - {name: ratatouille_s2,     preset: ratatouille,     data: expert100k, seed: 2}
   - {name: base_s2,            preset: base,            data: expert100k, seed: 2}
-  - {name: no_perturbation_s0, preset: no_perturbation, data: expert100k, seed: 0}
-  # Ratatouille's imitation error is about 1.5x Base's on the training states (omega, mean |error|):
-  # whether cpu_long's weight decay (0.0833, 17x the paper's 5e-3 per step) causes it.
-  - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
   - {name: no_flip_s0,         preset: no_flip,         data: expert100k, seed: 0}
   - {name: adam_s0,            preset: adam,            data: expert100k, seed: 0}
-  - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
   - {name: h1_s0,              preset: h1,              data: expert100k, seed: 0}
   - {name: ratatouille_28k_s0, preset: ratatouille,     data: expert28k,  seed: 0}
   - {name: ratatouille_mix_s0, preset: ratatouille,     data: mix100k,    seed: 0}

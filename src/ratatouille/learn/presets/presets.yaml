@@ -119,9 +119,10 @@ models:
   path_embedding_128: {policy: {path_embed_dim: 128}}
   adam: {optimizer: adam}          # Adam with the same (coupled, L2) weight decay
   no_weight_decay: {weight_decay: 0.0}
-  # Ratatouille at the paper's own weight decay, 5e-3, on any schedule. cpu_long's 0.0833 keeps the
-  # paper's total decay (lr x wd x steps = 1.0), but AdamW's decay pulls the weights towards a norm
-  # set by wd alone, so per step it regularises 17x harder than the paper (study v2 tests which).
+  # Ratatouille at the paper's own weight decay coefficient, 5e-3, on any schedule. cpu_long's
+  # 0.0833 keeps the paper's total decay (lr x wd x steps = 1.0) over a 50x shorter run: a
+  # coefficient 17x the paper's, a per-step shrink lr x wd 50x the paper's. On cpu_long this
+  # preset's total decay is 0.06. Study v2 runs it to see whether the decay makes Ratatouille underfit.
   paper_weight_decay: {weight_decay: 0.005}
   h1: {policy: {horizon: 1}}
   continuous: {policy: {head: continuous}}
