@@ -38,8 +38,13 @@ RECORD = ROOT / "models" / "ratatouille_cpu.json"
 V1 = ROOT / "models" / "ratatouille_cpu_v1.pt"
 
 
+#: Presets with every Ratatouille ingredient on: the recipe as cpu_long sets it, and the same at the
+#: paper's weight decay coefficient (presets.yaml). An ablation or Base is never shipped.
+RECIPE_PRESETS = ("ratatouille", "paper_weight_decay")
+
+
 def candidates(study: dict, results: dict) -> list[dict]:
-    names = [r["name"] for r in study["runs"] if r["preset"] == "ratatouille" and r["data"] == "expert100k"]
+    names = [r["name"] for r in study["runs"] if r["preset"] in RECIPE_PRESETS and r["data"] == "expert100k"]
     return [results[n] for n in names if n in results]
 
 
@@ -47,14 +52,18 @@ def main() -> int:
     study, results = load()
     runs = candidates(study, results)
     if not runs:
-        print("no finished ratatouille run of study v2 yet")
+        print(f"no finished run of study v2 with the recipe ({', '.join(RECIPE_PRESETS)}) yet")
         return 1
     best = max(runs, key=lambda r: r["train"]["best_score"])
-    incumbent = shipped_validation_score(study)
+    record = json.loads(RECORD.read_text()) if RECORD.exists() else {}
+    if record.get("run") == best["run"]["name"]:
+        print(f"{best['run']['name']} is shipped already (validation {best['train']['best_score']:.3f})")
+        return 0
+    incumbent = shipped_validation_score(study, record)
     if incumbent is not None and incumbent >= best["train"]["best_score"]:
         print(f"kept {MODEL.relative_to(ROOT)}: its validation score {incumbent:.3f} is not beaten by "
               f"{best['run']['name']} ({best['train']['best_score']:.3f})")
-        RECORD.write_text(json.dumps({"run": None, "kept": str(MODEL.relative_to(ROOT)),
+        RECORD.write_text(json.dumps({"run": record.get("run"), "kept": str(MODEL.relative_to(ROOT)),
                                       "validation_score": incumbent, "best_candidate": best["run"]["name"],
                                       "best_candidate_validation_score": best["train"]["best_score"]},
                                      indent=1) + "\n")
@@ -111,7 +120,7 @@ No test scene or seed is in it (docs/simulator.md, "Seed ranges").
 
 ## Training
 
-`ratatouille train --preset ratatouille --schedule {study['schedule']} --seed {run['seed']} --threads 1`
+`ratatouille train --preset {run['preset']} --schedule {study['schedule']} --seed {run['seed']} --threads 1`
 (docs/training.md, "The long CPU schedule"): {train['steps']:,} steps at batch {cfg.batch_size}, lr {cfg.lr:g}, weight
 decay {cfg.weight_decay:g}, perturbation every {cfg.perturb_period:,} steps, "best" = normalised reward on
 `{cfg.val_scenarios}` every {cfg.eval_every:,} steps from step {cfg.best_after:,}, with a {cfg.best_margin:g} margin. Exported weights: step {train.get('best_step')}, validation
@@ -162,10 +171,12 @@ def score_kept_model(study: dict) -> None:
     RECORD.write_text(json.dumps(record, indent=1) + "\n")
 
 
-def shipped_validation_score(study: dict) -> float | None:
+def shipped_validation_score(study: dict, record: dict) -> float | None:
     """The policy shipped now, scored by the trainer's own rule on the schedule's validation set."""
-    if not MODEL.exists() or (RECORD.exists() and json.loads(RECORD.read_text()).get("run")):
-        return None      # already a study-v2 checkpoint: its score is in its own result file
+    if not MODEL.exists():
+        return None
+    if record.get("run") or record.get("kept"):
+        return float(record["validation_score"])   # a study-v2 checkpoint: scored by its training
     from ratatouille.learn.presets import make_config
     from ratatouille.sim.evaluate import make_closed_loop_evaluator
 
