@@ -6,6 +6,9 @@ For every finished run of ``experiments/study_v2.yaml`` (its ``runs/study_v2/<na
   run's training states (``--samples``; the episodes its trainer kept for training, by the
   run's own seed and validation share): mean and median |omega error| and |v error|; training
   states, so this measures fit, not generalisation;
+* which way it turns: the share of first actions whose omega falls in another of the hybrid
+  head's three equal bins (left / straight / right) than the expert's, and the omega error on
+  those and on the rest (for every head, so Base and Ratatouille compare);
 * the mirror asymmetry: omega(s) + omega(flip(s)), which is 0 for a policy that turns left in
   a mirrored scene exactly as much as it turns right in the original (flip augmentation
   trains towards it);
@@ -45,9 +48,22 @@ def fit_figures(policy, data, idx: torch.Tensor) -> dict:
     expert = target[:, 0].numpy()
     omega_err, v_err = np.abs(first[:, 1] - expert[:, 1]), np.abs(first[:, 0] - expert[:, 0])
     asym = np.abs(first[:, 1] + mirrored[:, 1])
+    # The hybrid head's three omega bins (left / straight / right), applied to any head's action:
+    # how often the first action turns the other way than the expert's, and what that costs.
+    omega_max, bins = policy.config.omega_max, policy.config.omega_bins
+    width = 2.0 * omega_max / bins
+
+    def bin_of(w):
+        return np.clip(np.floor((w + omega_max) / width), 0, bins - 1)
+
+    wrong = bin_of(first[:, 1]) != bin_of(expert[:, 1])
     return {"omega_abs_error_mean": float(omega_err.mean()), "omega_abs_error_median": float(np.median(omega_err)),
             "v_abs_error_mean": float(v_err.mean()), "v_abs_error_median": float(np.median(v_err)),
-            "mirror_asymmetry_median": float(np.median(asym)), "mirror_asymmetry_p90": float(np.quantile(asym, 0.9))}
+            "mirror_asymmetry_median": float(np.median(asym)), "mirror_asymmetry_p90": float(np.quantile(asym, 0.9)),
+            "omega_wrong_bin_share": float(wrong.mean()),
+            "omega_abs_error_mean_right_bin": float(omega_err[~wrong].mean()),
+            "omega_abs_error_mean_wrong_bin": float(omega_err[wrong].mean()) if wrong.any() else None,
+            "omega_error_share_from_wrong_bin": float(omega_err[wrong].sum() / omega_err.sum())}
 
 
 def outcomes_by_shape(per_episode: Path) -> dict:
@@ -100,8 +116,9 @@ def main(argv: list[str] | None = None) -> int:
         last_err = f"  (last step: {row['last']['omega_abs_error_mean']:.4f})" if "last" in row else ""
         print(f"{run['name']:<20} |omega err| mean {row['omega_abs_error_mean']:.4f}{last_err} median "
               f"{row['omega_abs_error_median']:.4f}  |v err| mean {row['v_abs_error_mean']:.4f}  "
-              f"mirror asymmetry median {row['mirror_asymmetry_median']:.4f} p90 {row['mirror_asymmetry_p90']:.4f}",
-              flush=True)
+              f"mirror asymmetry median {row['mirror_asymmetry_median']:.4f} p90 {row['mirror_asymmetry_p90']:.4f}  "
+              f"wrong bin {row['omega_wrong_bin_share']:.3f} (error {row['omega_abs_error_mean_wrong_bin']:.3f}; "
+              f"right bin {row['omega_abs_error_mean_right_bin']:.4f})", flush=True)
     if not scored:
         print(f"no finished run with its data under {work.relative_to(ROOT)}: {out.relative_to(ROOT)} left as it is")
         return 1
