@@ -57,7 +57,21 @@ def fit_figures(policy, data, idx: torch.Tensor) -> dict:
         return np.clip(np.floor((w + omega_max) / width), 0, bins - 1)
 
     wrong = bin_of(first[:, 1]) != bin_of(expert[:, 1])
-    return {"omega_abs_error_mean": float(omega_err.mean()), "omega_abs_error_median": float(np.median(omega_err)),
+    extra = {}
+    sequences = getattr(policy.head, "sequences", None)
+    if sequences is not None:
+        # The hybrid head decodes the most probable bin sequence; deciding the first step's bin by
+        # its total probability (then that bin's best sequence) is the alternative for a policy
+        # that executes only the first step.
+        out = policy(states)
+        first_bin = sequences[:, 0]
+        marginal = torch.stack([out.probs[:, first_bin == b].sum(-1) for b in range(bins)], -1).argmax(-1)
+        k = out.probs.masked_fill(first_bin[None, :] != marginal[:, None], -1.0).argmax(-1)
+        by_marginal = out.chunks[torch.arange(len(k)), k, 0].numpy()
+        extra = {"omega_abs_error_mean_first_bin_decode": float(np.abs(by_marginal[:, 1] - expert[:, 1]).mean()),
+                 "first_bin_decode_differs_share": float((first_bin[out.logits.argmax(-1)] != marginal)
+                                                         .float().mean())}
+    return {**extra, "omega_abs_error_mean": float(omega_err.mean()), "omega_abs_error_median": float(np.median(omega_err)),
             "v_abs_error_mean": float(v_err.mean()), "v_abs_error_median": float(np.median(v_err)),
             "mirror_asymmetry_median": float(np.median(asym)), "mirror_asymmetry_p90": float(np.quantile(asym, 0.9)),
             "omega_wrong_bin_share": float(wrong.mean()),
