@@ -35,6 +35,9 @@ runs:
   # whether cpu_long's weight decay (0.0833: 17x the paper's 5e-3 coefficient) causes it.
   - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
   - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
+  # Ratatouille's failures are at the path (passing its end, leaving the corridor): its 16-wide path
+  # embedding against Base's 128.
+  - {name: path_embedding_128_s0, preset: path_embedding_128, data: expert100k, seed: 0}
   - {name: ratatouille_s2,     preset: ratatouille,     data: expert100k, seed: 2}
   - {name: base_s2,            preset: base,            data: expert100k, seed: 2}
   - {name: no_flip_s0,         preset: no_flip,         data: expert100k, seed: 0}
