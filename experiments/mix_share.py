@@ -9,7 +9,7 @@ threshold setting of ``GRID`` on a pilot: every ``--every``-th episode of the st
 and reports, per setting, the expert share of the goal-reaching episodes (what ``collect
 --success-only`` keeps), how many reach the goal, and the outcomes. The setting whose share is
 nearest the target is written to ``experiments/results/v2/mix_share.json``; the study's
-``mix27`` dataset uses it.
+``mix100k`` dataset uses it.
 
     OMP_NUM_THREADS=1 python experiments/mix_share.py [--every 15] [--workers 1]
 """

@@ -13,8 +13,11 @@ datasets:
   # The 28k regime of the first study, cut from the same data by whole episodes, for the
   # data-regime comparison (same expert, same scenes' mix, a quarter of the samples).
   expert28k: {subset_of: expert100k, samples: 28000, seed: 0}
-  # The paper's data-collection mix (MPC + expert override) on the same scenes and seeds.
-  mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250}
+  # The paper's data-collection mix (MPC + expert override) on the same scenes and seeds, at the
+  # paper's expert share: thresholds from experiments/mix_share.py (26.3 % expert actions on a
+  # 98-episode pilot of these scenes; the default thresholds gave 54.9 %).
+  mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250,
+            mix: {take_cost: 60.0, release_cost: 20.0, release_steps: 1}}
 
 evaluation: {scenarios: [suite27_x10, generated_test]}
 
