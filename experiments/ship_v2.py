@@ -85,8 +85,10 @@ def main() -> int:
     data = results[f"data_{run['data']}"]
     spec = study["datasets"][run["data"]]
     others = [f"{r['run']['name']} {r['train']['best_score']:.3f}" for r in runs if r is not best]
-    if incumbent is not None:
+    if incumbent is not None and not record.get("run"):   # a study run shipped before is listed above
         others.append(f"the policy shipped before it, now `models/ratatouille_cpu_v1.pt`, {incumbent:.3f}")
+    elif record.get("run"):
+        others = [o + (" (shipped before it)" if o.startswith(record["run"] + " ") else "") for o in others]
     others = ", ".join(others) or "none yet"
     sets = study["evaluation"]["scenarios"]
     test_rows = ["| set | episodes | SR | CPM | NT (s) | normalised reward | outcomes |", "|---|---|---|---|---|---|---|"]
@@ -110,6 +112,7 @@ best) trained by this project's trainer on simulated expert demonstrations. It i
 `{run['name']}` of the study at scale (`experiments/study_v2.yaml`), chosen on validation by
 `experiments/ship_v2.py`. `ratatouille info models/ratatouille_cpu.pt` prints its config and
 provenance. The previous policy is `models/ratatouille_cpu_v1.pt` (its own card).
+{"" if run["preset"] == "ratatouille" else f"Its preset, `{run['preset']}`, is the recipe with AdamW's weight decay at {cfg.weight_decay:g}, the paper's coefficient (the `ratatouille` preset on this schedule uses {make_config('ratatouille', run.get('schedule', study['schedule'])).weight_decay:g}; docs/training.md, Presets)."}
 
 ## Data
 
