@@ -7,6 +7,8 @@ an empty frame is accepted (some recorders drop it).
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+
 import numpy as np
 import rclpy
 
@@ -36,6 +38,17 @@ class RecordingLogger:
         return lambda *a, **k: None
 
 
+@contextmanager
+def node_in_process(make):
+    """A node built in this process (its own rclpy context, in the ``ros`` fixture's domain)."""
+    rclpy.init()
+    node = make()
+    try:
+        yield node
+    finally:
+        node.destroy_node()
+
+
 def path_msg(frame: str = "world") -> PathMsg:
     msg = PathMsg()
     msg.header.frame_id = frame
@@ -57,11 +70,9 @@ def odometry(node, frame: str = "world") -> Odometry:
 
 
 def test_in_frame_accepts_the_frame_or_none_and_logs_each_input_of_another_frame(ros):
-    rclpy.init()
-    node = rclpy.create_node("frame_check")
-    log = RecordingLogger()
-    node.get_logger = lambda: log
-    try:
+    with node_in_process(lambda: rclpy.create_node("frame_check")) as node:
+        log = RecordingLogger()
+        node.get_logger = lambda: log
         assert in_frame(node, "localised pose", "world", "world")
         assert in_frame(node, "localised pose", "", "world")            # unset: accepted
         assert not in_frame(node, "localised pose", "odom", "world")
@@ -69,14 +80,10 @@ def test_in_frame_accepts_the_frame_or_none_and_logs_each_input_of_another_frame
         assert not in_frame(node, "taught path", "base_link", "world")   # another input: logged at once
         assert log.errors == ["localised pose in frame 'odom', expected 'world': ignored",
                               "taught path in frame 'base_link', expected 'world': ignored"]
-    finally:
-        node.destroy_node()
 
 
 def test_mpc_drops_its_route_for_a_path_in_another_frame(ros):
-    rclpy.init()
-    node = MPCNode()
-    try:
+    with node_in_process(MPCNode) as node:
         node._on_pose(odometry(node))
         node._on_path(path_msg())
         cmd = node.command()
@@ -84,14 +91,10 @@ def test_mpc_drops_its_route_for_a_path_in_another_frame(ros):
         node._on_path(path_msg("base_link"))
         cmd = node.command()
         assert (cmd.linear.x, cmd.angular.z) == (0.0, 0.0)               # not the old route: stop
-    finally:
-        node.destroy_node()
 
 
 def test_state_node_ignores_inputs_in_another_frame(ros):
-    rclpy.init()
-    node = StateNode()
-    try:
+    with node_in_process(StateNode) as node:
         def tracks(frame):
             msg = TrackedHumanArray()
             msg.header.stamp, msg.header.frame_id = node.get_clock().now().to_msg(), frame
@@ -110,19 +113,13 @@ def test_state_node_ignores_inputs_in_another_frame(ros):
         assert node.assembler.assemble(node.get_clock().now().nanoseconds * 1e-9).state is not None
         node._on_path(path_msg("base_link"))                             # a new route, wrong frame
         assert "path" in reason()                                        # the old one is dropped
-    finally:
-        node.destroy_node()
 
 
 def test_tracker_ignores_a_pose_in_another_frame(ros):
-    rclpy.init()
-    node = TrackerNode()
-    try:
+    with node_in_process(TrackerNode) as node:
         node._on_odometry(odometry(node, "odom"))
         assert len(node.poses) == 0
         node._on_odometry(odometry(node, ""))                            # unset: accepted
         node._on_odometry(odometry(node))
         assert len(node.poses) == 2
         np.testing.assert_allclose(node.poses[-1][1], [1.0, 0.1, 0.0])
-    finally:
-        node.destroy_node()
