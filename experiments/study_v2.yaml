@@ -38,6 +38,9 @@ runs:
   # whether cpu_long's weight decay (0.0833: 17x the paper's 5e-3 coefficient) causes it.
   - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
   - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
+  # Seed 0 of each ablation above brought Ratatouille level with Base: a second seed of each.
+  - {name: paper_wd_s1,        preset: paper_weight_decay, data: expert100k, seed: 1}
+  - {name: no_perturbation_s1, preset: no_perturbation, data: expert100k, seed: 1}
   # Ratatouille's failures are at the path (passing its end, leaving the corridor): its 16-wide path
   # embedding against Base's 128.
   - {name: path_embedding_128_s0, preset: path_embedding_128, data: expert100k, seed: 0}
