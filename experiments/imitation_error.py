@@ -35,6 +35,8 @@ import numpy as np
 import torch
 import yaml
 
+from ratatouille.policy.heads import omega_bin
+
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "experiments" / "study_v2.yaml"
 
@@ -51,12 +53,8 @@ def fit_figures(policy, data, idx: torch.Tensor) -> dict:
     # The hybrid head's three omega bins (left / straight / right), applied to any head's action:
     # how often the first action turns the other way than the expert's, and what that costs.
     omega_max, bins = policy.config.omega_max, policy.config.omega_bins
-    width = 2.0 * omega_max / bins
-
-    def bin_of(w):
-        return np.clip(np.floor((w + omega_max) / width), 0, bins - 1)
-
-    wrong = bin_of(first[:, 1]) != bin_of(expert[:, 1])
+    wrong = (omega_bin(torch.from_numpy(first[:, 1]), omega_max, bins)
+             != omega_bin(torch.from_numpy(expert[:, 1]), omega_max, bins)).numpy()
     extra = {}
     sequences = getattr(policy.head, "sequences", None)
     if sequences is not None:

@@ -38,13 +38,12 @@ GRID = [(1.5, 0.5, 4), (24.0, 8.0, 1), (32.0, 10.0, 1), (40.0, 13.0, 1), (48.0, 
 
 def pilot_items(spec: dict, every: int) -> list:
     """Every ``every``-th (scenario, seed) of a dataset spec, in collection order."""
-    from ratatouille.sim.collect import fresh_seeds
+    from ratatouille.sim.collect import collection_items
     from ratatouille.sim.generator import generate
     from ratatouille.sim.scenarios import load_scenarios
 
-    typed = fresh_seeds(load_scenarios(spec["scenarios"]), spec["repeats"], spec["seed"])
-    listed = generate("train", spec["generated_train"]) if spec.get("generated_train") else []
-    items = [(sc, s) for sc in typed + listed for s in sc.seeds]
+    extra = generate("train", spec["generated_train"]) if spec.get("generated_train") else []
+    items, _ = collection_items(load_scenarios(spec["scenarios"]), spec["repeats"], spec["seed"], extra=extra)
     return items[::every]
 
 

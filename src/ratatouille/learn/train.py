@@ -260,6 +260,9 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     # total; a checkpoint written before it was recorded leaves the total partial (flagged).
     elapsed_before, elapsed_partial = 0.0, False
 
+    def elapsed() -> float:
+        return elapsed_before + time.perf_counter() - t_start
+
     # ---- resume -------------------------------------------------------------------------
     last = out / "last.pt"
     if resume and last.exists():
@@ -290,7 +293,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         payload.update(train_config=cfg.to_json(), optimizer=optimizer.state_dict(),
                        sampler=sampler.state_dict(), torch_rng=torch.get_rng_state(), step=step,
                        best_score=best_score, best_state_dict=best_state, best_step=best_step,
-                       elapsed_s=elapsed_before + time.perf_counter() - t_start)
+                       elapsed_s=elapsed())
         tmp = last.with_name("last.pt.tmp")
         torch.save(payload, tmp)
         tmp.replace(last)
@@ -336,7 +339,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
 
         if step % cfg.log_every == 0 or step == cfg.steps:
             rows.append([step, sum(window) / len(window), 1e3 * data_s / len(window),
-                         1e3 * step_s / len(window), elapsed_before + time.perf_counter() - t_start])
+                         1e3 * step_s / len(window), elapsed()])
             bar.set_postfix(loss=f"{rows[-1][1]:.4f}", best=f"{best_score:.4f}")
             window, data_s, step_s = [], 0.0, 0.0
 
@@ -373,7 +376,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     # ---- export -------------------------------------------------------------------------
     summary = {"preset": cfg.preset, "schedule": cfg.schedule, "steps": step, "best_score": best_score,
                "best_step": best_step,
-               "elapsed_s": elapsed_before + time.perf_counter() - t_start, "finished": step >= cfg.steps}
+               "elapsed_s": elapsed(), "finished": step >= cfg.steps}
     if elapsed_partial:
         summary["elapsed_partial"] = True
     if dinfo.main and step >= cfg.steps:

@@ -51,6 +51,12 @@ class HeadOutput:
         return self.chunks[torch.arange(len(best), device=best.device), best]
 
 
+def omega_bin(omega: torch.Tensor, omega_max: float, bins: int) -> torch.Tensor:
+    """Index of the equal omega bin (0 = the most negative) that each omega falls in, clamped."""
+    width = 2.0 * omega_max / bins
+    return torch.floor((omega + omega_max) / width).long().clamp(0, bins - 1)
+
+
 def _masked_sq_error(chunks: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """Per-candidate ||A_j - a*||^2 over valid steps: (B, K)."""
     err = (chunks - target[:, None]).pow(2).sum(-1)       # (B, K, H)
@@ -83,8 +89,7 @@ class HybridActionHead(nn.Module):
 
     def target_bins(self, target: torch.Tensor) -> torch.Tensor:
         """Omega bin (B, H) of each target step."""
-        b = torch.floor((target[..., 1] + self.config.omega_max) / self.width).long()
-        return b.clamp(0, self.config.omega_bins - 1)
+        return omega_bin(target[..., 1], self.config.omega_max, self.config.omega_bins)
 
     def loss(self, out: HeadOutput, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         bins = self.target_bins(target)                                       # (B, H)

@@ -33,6 +33,17 @@ def fresh_seeds(scenarios: list[Scenario], repeats: int, seed: int) -> list[Scen
     return out
 
 
+def collection_items(scenarios: list[Scenario], repeats: int, seed: int, no_cw: bool = False, fresh: bool = True,
+                     extra: list[Scenario] = ()) -> tuple[list[tuple[Scenario, int]], int]:
+    """The (scenario, seed) episodes :func:`collect` runs, in its order, and how many scenarios."""
+    typed = [sc for sc in scenarios if not (no_cw and sc.clockwise)]
+    listed = [sc for sc in extra if not (no_cw and sc.clockwise)]
+    if not typed and not listed:
+        raise ValueError("no scenarios left to collect from (all clockwise with --no-cw?)")
+    typed = fresh_seeds(typed, repeats, seed) if fresh else typed
+    return [(sc, s) for sc in typed + listed for s in sc.seeds], len(typed) + len(listed)
+
+
 def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: int = 1, seed: int = 0,
             no_cw: bool = False, workers: int = 1, state_config: StateConfig = StateConfig(),
             max_horizon: int = 5, success_only: bool = False, progress_bar: bool = False,
@@ -71,12 +82,7 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
         raise ValueError(f"collect needs driver 'expert', 'mix' or a MixConfig, got {driver!r}")
     if repeats < 1 or shard_episodes < 1:
         raise ValueError("repeats and shard_episodes must be >= 1")
-    typed = [sc for sc in scenarios if not (no_cw and sc.clockwise)]
-    listed = [sc for sc in extra if not (no_cw and sc.clockwise)]
-    if not typed and not listed:
-        raise ValueError("no scenarios left to collect from (all clockwise with --no-cw?)")
-    typed = fresh_seeds(typed, repeats, seed) if fresh else typed
-    items = [(sc, s) for sc in typed + listed for s in sc.seeds]
+    items, n_scenarios = collection_items(scenarios, repeats, seed, no_cw, fresh, extra)
     if shard_dir is None:
         writer, stats = _run_items(driver, items, range(len(items)), workers, state_config, max_horizon,
                                    success_only, progress_bar)
@@ -86,7 +92,7 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
     else:
         stats = _collect_shards(driver, items, Path(shard_dir), Path(out), shard_episodes, workers,
                                 state_config, max_horizon, success_only, progress_bar)
-    stats.update(scenarios=len(typed) + len(listed), no_cw=no_cw)
+    stats.update(scenarios=n_scenarios, no_cw=no_cw)
     return stats
 
 
