@@ -89,6 +89,9 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         if driver == "mix" and spec.get("mix"):           # the mix with its own thresholds
             from ratatouille.sim.drivers import MixConfig
             driver = MixConfig(**spec["mix"])
+        if driver == "expert" and spec.get("expert"):     # the expert with its own planner parameters
+            from ratatouille.sim.expert import ExpertConfig
+            driver = ExpertConfig(**spec["expert"])
         stats = collect(driver, load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
                         seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
                         extra=extra, progress_bar=True,

@@ -16,6 +16,12 @@ datasets:
   # The paper's data-collection mix (MPC + expert override) on the same scenes and seeds, at the
   # paper's expert share: thresholds from experiments/mix_share.py (26.3 % expert actions on a
   # 98-episode pilot of these scenes; the default thresholds gave 54.9 %).
+  # The same episodes by an expert that plans with more room: clearance margin 0.16 m at the
+  # first step, not 0.04 (experiments/expert_margin.py). Trained policies pass people about 0.1 m
+  # closer than the frozen expert, inside the reward's too-close distance (0.22 m), and that
+  # penalty is nearly all of their lost normalised reward (experiments/results/v2/too_close.json).
+  expert100k_m16: {driver: expert, expert: {margin0: 0.16}, scenarios: suite27, repeats: 8, seed: 11,
+                   generated_train: 1250}
   mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250,
             mix: {take_cost: 60.0, release_cost: 20.0, release_steps: 1}}
 
@@ -38,6 +44,8 @@ runs:
   # whether cpu_long's weight decay (0.0833: 17x the paper's 5e-3 coefficient) causes it.
   - {name: paper_wd_s0,        preset: paper_weight_decay, data: expert100k, seed: 0}
   - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
+  # The shipped recipe on demonstrations with more room around people (the dataset's comment).
+  - {name: paper_wd_m16_s0,    preset: paper_weight_decay, data: expert100k_m16, seed: 0}
   # Seed 0 of each ablation above brought Ratatouille level with Base: a second seed of each.
   - {name: paper_wd_s1,        preset: paper_weight_decay, data: expert100k, seed: 1}
   - {name: no_perturbation_s1, preset: no_perturbation, data: expert100k, seed: 1}

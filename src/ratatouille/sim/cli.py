@@ -7,6 +7,7 @@ Register them on any argparse subparsers object with :func:`add_subcommands`;
 from __future__ import annotations
 
 import argparse
+import math
 from dataclasses import asdict
 import json
 import sys
@@ -222,6 +223,13 @@ def cmd_collect(args: argparse.Namespace) -> int:
     if driver == "mix":
         from .drivers import MixConfig
         driver = MixConfig(args.take_cost, args.release_cost, args.release_steps)
+        if args.expert_margin is not None:
+            raise ValueError("--expert-margin is for --driver expert (the mix's expert stays the frozen one)")
+    elif args.expert_margin is not None:
+        from .expert import ExpertConfig
+        if not (math.isfinite(args.expert_margin) and args.expert_margin >= 0):
+            raise ValueError(f"--expert-margin must be a finite number of metres >= 0, got {args.expert_margin}")
+        driver = ExpertConfig(margin0=args.expert_margin)
     stats = collect(driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
                     no_cw=args.no_cw, workers=args.workers, max_horizon=args.max_horizon,
                     success_only=args.success_only, progress_bar=not args.no_progress, extra=extra,
@@ -285,6 +293,10 @@ def add_subcommands(sub) -> None:
     p.add_argument("--release-cost", type=float, default=mix.release_cost,
                    help="mix: ... and hands back once that cost stays below this")
     p.add_argument("--release-steps", type=int, default=mix.release_steps, help="mix: ... for this many steps")
+    p.add_argument("--expert-margin", type=float, metavar="M",
+                   help="expert: plan with this clearance margin at the first step, m (ExpertConfig.margin0; "
+                        "default: the frozen expert's). Demonstrations with more room than the reward's "
+                        "too-close distance (docs/training.md)")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
     p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")
     p.add_argument("--generated-train", type=int, default=0, metavar="N",

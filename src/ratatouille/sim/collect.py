@@ -17,7 +17,8 @@ import numpy as np
 from ratatouille.core.sources import SOURCE_EXPERT
 from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
-from .drivers import MixConfig
+from .drivers import ExpertDriver, MixConfig
+from .expert import ExpertConfig
 from .evaluate import run_parallel
 from .scenarios import Scenario
 
@@ -44,7 +45,7 @@ def collection_items(scenarios: list[Scenario], repeats: int, seed: int, no_cw: 
     return [(sc, s) for sc in typed + listed for s in sc.seeds], len(typed) + len(listed)
 
 
-def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: int = 1, seed: int = 0,
+def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], out: str | Path, repeats: int = 1, seed: int = 0,
             no_cw: bool = False, workers: int = 1, state_config: StateConfig = StateConfig(),
             max_horizon: int = 5, success_only: bool = False, progress_bar: bool = False,
             fresh: bool = True, extra: list[Scenario] = (), shard_dir: str | Path | None = None,
@@ -53,9 +54,11 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
 
     Parameters
     ----------
-    driver : {"expert", "mix"} or MixConfig
+    driver : {"expert", "mix"}, MixConfig or ExpertConfig
         A :class:`~ratatouille.sim.drivers.MixConfig` runs the mix with its thresholds ("mix":
-        the defaults).
+        the defaults); an :class:`~ratatouille.sim.expert.ExpertConfig` runs the expert with
+        those planner parameters ("expert": the frozen expert's). The normalised reward is
+        always measured against the frozen expert, whichever expert collected the data.
     scenarios : list of Scenario
         Scenario types; their seeds are replaced by ``repeats`` fresh ones (see module doc)
         unless ``fresh`` is False, when each listed seed is one episode.
@@ -78,8 +81,10 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
         Counts: episodes run and kept, samples, the share of expert actions,
         outcomes, and the output path.
     """
-    if not isinstance(driver, MixConfig) and driver not in ("expert", "mix"):
-        raise ValueError(f"collect needs driver 'expert', 'mix' or a MixConfig, got {driver!r}")
+    if not isinstance(driver, (MixConfig, ExpertConfig)) and driver not in ("expert", "mix"):
+        raise ValueError(f"collect needs driver 'expert', 'mix', a MixConfig or an ExpertConfig, got {driver!r}")
+    if isinstance(driver, ExpertConfig):
+        driver = ExpertDriver(driver)  # a driver instance travels to the workers as it is
     if repeats < 1 or shard_episodes < 1:
         raise ValueError("repeats and shard_episodes must be >= 1")
     items, n_scenarios = collection_items(scenarios, repeats, seed, no_cw, fresh, extra)
@@ -96,9 +101,13 @@ def collect(driver: str, scenarios: list[Scenario], out: str | Path, repeats: in
     return stats
 
 
+def _label(driver) -> str:
+    return driver.name if isinstance(driver, ExpertDriver) else str(driver)
+
+
 def _run_items(driver, items, ids, workers, state_config, max_horizon, success_only, progress_bar):
     """Run ``items`` and add their kept episodes (ids from ``ids``) to a new writer."""
-    results, logs = run_parallel(driver, items, workers, progress_bar=progress_bar, desc=f"collect {driver}",
+    results, logs = run_parallel(driver, items, workers, progress_bar=progress_bar, desc=f"collect {_label(driver)}",
                                  record_states=state_config)
     writer = DatasetWriter(state_config, max_horizon=max_horizon)
     kept, outcomes, expert_steps = 0, {}, 0
@@ -123,7 +132,7 @@ def _collect_shards(driver, items, shard_dir: Path, out: Path, shard_episodes, w
 
     shard_dir.mkdir(parents=True, exist_ok=True)
     starts = list(range(0, len(items), shard_episodes))
-    bar = tqdm(total=len(items), desc=f"collect {driver} (resumable)", disable=not progress_bar)
+    bar = tqdm(total=len(items), desc=f"collect {_label(driver)} (resumable)", disable=not progress_bar)
     totals = {"episodes": 0, "kept": 0, "samples": 0, "expert_steps": 0, "outcomes": {}}
     files = []
     for start in starts:
