@@ -65,6 +65,27 @@ def test_a_higher_take_cost_hands_the_expert_less_and_a_mix_config_travels_to_wo
         MixConfig(take_cost=0.2, release_cost=0.5)
 
 
+def test_an_expert_with_a_larger_margin_passes_with_more_room_in_collect_workers(tmp_path):
+    """``collect`` runs an ExpertConfig's expert (study v2's expert100k_m16), also in worker
+    processes: with a 0.2 m margin the expert passes the standing person with at least 0.1 m
+    more clearance than the frozen expert's 0.04 m, and still reaches the goal."""
+    from ratatouille.learn.dataset import DemoDataset
+    from ratatouille.sim.collect import collect
+    from ratatouille.sim.expert import ExpertConfig
+
+    sc = Scenario("block", PATHS[0], static=1, static_positions=[[4.0, 0.0]], seeds=[3, 4])
+    frozen, _ = run_parallel(ExpertDriver(), [(sc, 3), (sc, 4)], workers=2)
+    roomy, _ = run_parallel(ExpertDriver(ExpertConfig(margin0=0.2)), [(sc, 3), (sc, 4)], workers=2)
+    assert [r.outcome for r in frozen + roomy] == ["goal"] * 4
+    for f, r in zip(frozen, roomy):
+        assert r.min_clearance > f.min_clearance + 0.1
+    stats = collect(ExpertConfig(margin0=0.2), [sc], tmp_path / "d.npz", repeats=2, workers=2, fresh=False)
+    assert stats["kept"] == 2 and stats["expert_share"] == 1.0
+    assert len(DemoDataset.load(tmp_path / "d.npz")) == stats["samples"]
+    with pytest.raises(ValueError, match="ExpertConfig"):
+        collect(ExpertDriver(), [sc], tmp_path / "e.npz")
+
+
 @pytest.mark.slow
 def test_expert_meets_the_quality_bar_on_suite27():
     res, _ = run_parallel("expert", episodes(load_scenarios("suite27")), workers=2)

@@ -110,6 +110,20 @@ def test_collect_writes_a_dataset(small, tmp_path, capsys):
     assert torch.all(a[:, 0] >= 0) and torch.all(a[:, 0] <= 1) and torch.all(a[:, 1].abs() <= 1)
 
 
+def test_collect_cli_expert_margin(small, tmp_path, capsys):
+    """``--expert-margin`` collects with the expert alone; with the mix, or a negative margin, it is
+    refused with a message (exit status 2), never silently ignored."""
+    out = tmp_path / "d.npz"
+    args = ["collect", "--scenarios", str(small), "--repeats", "1", "--no-cw", "--out", str(out), "--no-progress"]
+    assert main([*args, "--driver", "expert", "--expert-margin", "0.12"]) == 0
+    stats = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert stats["expert_share"] == 1.0 and stats["samples"] == len(DemoDataset.load(out)) > 0
+    assert main([*args, "--driver", "mix", "--expert-margin", "0.12"]) == 2
+    assert "--expert-margin is for --driver expert" in capsys.readouterr().err
+    assert main([*args, "--driver", "expert", "--expert-margin", "-0.1"]) == 2
+    assert "finite number of metres" in capsys.readouterr().err
+
+
 def test_closed_loop_score_keys(small):
     scs = load_scenarios(small)
     ref = {f"{sc.name}|{s}": 10.0 for sc in scs for s in sc.seeds}
