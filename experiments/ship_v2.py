@@ -1,7 +1,7 @@
 """Ship the study-at-scale's Ratatouille checkpoint chosen on validation: models/ratatouille_cpu.pt.
 
 The rule (never a test set): among the finished ``ratatouille`` runs of experiments/study_v2.yaml
-on the 100k data, the highest "best" score of training, i.e. the normalised reward on the 108
+on a collected 100k dataset (any collection, not a subset), the highest "best" score of training, i.e. the normalised reward on the 108
 validation episodes its exported weights achieved; and only if that beats the policy shipped
 now, scored on the same 108 episodes. Otherwise the shipped policy stays and the card says why
 (a product must not get worse because a study ran). The card (models/ratatouille_cpu.md) is
@@ -44,8 +44,29 @@ RECIPE_PRESETS = ("ratatouille", "paper_weight_decay")
 
 
 def candidates(study: dict, results: dict) -> list[dict]:
-    names = [r["name"] for r in study["runs"] if r["preset"] in RECIPE_PRESETS and r["data"] == "expert100k"]
+    full = {name for name, spec in study["datasets"].items() if "subset_of" not in spec}
+    names = [r["name"] for r in study["runs"] if r["preset"] in RECIPE_PRESETS and r["data"] in full]
     return [results[n] for n in names if n in results]
+
+
+def collector(spec: dict) -> str:
+    """Who collected a dataset, in the card's words."""
+    if spec["driver"] == "mix":
+        return ("the data-collection mix (the human-blind MPC drives and the frozen expert takes over "
+                f"near people; thresholds {spec.get('mix', 'default')}; docs/simulator.md)")
+    if spec.get("expert"):
+        return (f"the expert with its planner changed to {spec['expert']} (more room around people than the "
+                "frozen expert; docs/simulator.md, \"An expert with more room\")")
+    return "the frozen expert (docs/simulator.md)"
+
+
+def base_of(study: dict, results: dict, run: dict) -> str | None:
+    """Base at the same seed on the same data, else on the frozen expert's data (None: not run)."""
+    for r in study["runs"]:
+        if r["preset"] == "base" and r["seed"] == run["seed"] and r["data"] == run["data"] and r["name"] in results:
+            return r["name"]
+    name = f"base_s{run['seed']}"
+    return name if name in results else None
 
 
 def main() -> int:
@@ -102,7 +123,8 @@ def main() -> int:
                          f"{fmt_interval(ci['normalized_reward'], '{:.3f}')} | {outcomes} |")
     from ratatouille.learn.presets import make_config
     cfg = make_config(run["preset"], run.get("schedule", study["schedule"]))
-    base = f"base_s{run['seed']}"
+    base = base_of(study, results, run)
+    base_data = next((r["data"] for r in study["runs"] if r["name"] == base), None)
     missed = [g for g in GOALS if not _met(best, g)]
     CARD.write_text(f"""# Model card: `ratatouille_cpu.pt`
 
@@ -116,7 +138,7 @@ provenance. The previous policy is `models/ratatouille_cpu_v1.pt` (its own card)
 
 ## Data
 
-`{run['data']}`: the frozen expert (docs/simulator.md) on {spec.get('generated_train', 0):,} generator
+`{run['data']}`: {collector(spec)}, on {spec.get('generated_train', 0):,} generator
 training scenes and the suite's 27 scenario types x {spec['repeats']} fresh seeds (seed {spec['seed']});
 goal-reaching episodes only: {data['kept']:,} of {data['episodes']:,} episodes, {data['samples']:,} samples.
 No test scene or seed is in it (docs/simulator.md, "Seed ranges").
@@ -140,9 +162,12 @@ CPU machine, one thread, beside a second training run. Candidates it beat on val
 
 {"All goals are met." if not missed else f"{len(missed)} of {len(GOALS)} goals are missed; docs/results.md says by how much and what was tried."}
 
-## Against Base (same data, schedule and seed; paired, B - A)
+## Against Base (same schedule and seed; paired, B - A)
 
-{chr(10).join(paired_rows(results, [(base, run['name'])], sets))}
+{"Base has not been run at this seed yet." if base is None else
+ (f"`{base}`, on the same data:" if base_data == run['data'] else
+  f"`{base}`, on `{base_data}` (Base on this run's data has not been run yet):") + chr(10) + chr(10)
+ + chr(10).join(paired_rows(results, [(base, run['name'])], sets))}
 
 ## Limits
 

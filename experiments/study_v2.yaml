@@ -46,6 +46,7 @@ runs:
   - {name: continuous_s0,      preset: continuous,      data: expert100k, seed: 0}
   # The shipped recipe on demonstrations with more room around people (the dataset's comment).
   - {name: paper_wd_m16_s0,    preset: paper_weight_decay, data: expert100k_m16, seed: 0}
+  - {name: base_m16_s0,        preset: base,            data: expert100k_m16, seed: 0}
   # Seed 0 of each ablation above brought Ratatouille level with Base: a second seed of each.
   - {name: paper_wd_s1,        preset: paper_weight_decay, data: expert100k, seed: 1}
   - {name: no_perturbation_s1, preset: no_perturbation, data: expert100k, seed: 1}
