@@ -4,13 +4,13 @@ Runs the sampling-MPC expert on the 54 episodes of the shipped ``validation`` su
 margin (``ExpertConfig.margin0``, the clearance it plans to keep beyond the reward's too-close
 distance at the first step; the frozen expert has 0.04 m) and reports SR, CPM, navigation
 time, the normalised reward against the frozen expert, the too-close steps, and the per-episode
-smallest clearance (p10, p50). Chose the margin of ``study_v2.yaml``'s ``expert100k_m16``
-dataset: trained policies pass people about 0.1 m closer than their expert
-(experiments/too_close.py), so demonstrations with that much more room keep a policy's errors
-outside the penalty. About a minute per margin on one core; writes
-``experiments/results/v2/expert_margin.json``.
+smallest clearance (p10, p50). ``--checkpoints`` adds trained policies on the same episodes, so
+the expert's clearance and theirs compare like with like. Chose the margin of
+``study_v2.yaml``'s ``expert100k_m16`` dataset. About a minute per margin and half a minute per
+policy on one core; writes ``experiments/results/v2/expert_margin.json``.
 
-    OMP_NUM_THREADS=1 python experiments/expert_margin.py [--margins 0.04,0.10,0.16]
+    OMP_NUM_THREADS=1 python experiments/expert_margin.py [--margins 0.04,0.10,0.16] \
+        [--checkpoints runs/study_v2/paper_wd_s0/policy.pt,...]
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--margins", default="0.04,0.10,0.16", help="comma-separated margins, m")
+    ap.add_argument("--checkpoints", default="", help="comma-separated policy checkpoints to score alike")
     ap.add_argument("--scenarios", default="validation")
     ap.add_argument("--workers", type=int, default=1)
     args = ap.parse_args(argv)
@@ -44,22 +45,26 @@ def main(argv: list[str] | None = None) -> int:
     reference = expert_reference(scenarios, args.workers)  # the frozen expert, cached
     penalty = RewardConfig().too_close
     rows = []
-    for margin in (float(m) for m in args.margins.split(",")):
+    drivers = [(f"expert, margin {float(m):.2f} m", {"margin0": float(m)}, ExpertDriver(ExpertConfig(margin0=float(m))))
+               for m in args.margins.split(",") if m]
+    drivers += [(c, {"checkpoint": c}, c) for c in args.checkpoints.split(",") if c]
+    for label, what, driver in drivers:
         t0 = time.perf_counter()
-        res = evaluate(ExpertDriver(ExpertConfig(margin0=margin)), scenarios, args.workers, reference)
+        res = evaluate(driver, scenarios, args.workers, reference)
         eps, o = res["episodes"], res["overall"]
         clear = np.array([np.inf if e["min_clearance"] is None else e["min_clearance"] for e in eps])
-        rows.append({"margin0": margin, "episodes": len(eps), "success_rate": o["success_rate"],
+        rows.append({**what, "episodes": len(eps), "success_rate": o["success_rate"],
                      "collisions_per_meter": o["collisions_per_meter"], "navigation_time": o["navigation_time"],
                      "normalized_reward": o["normalized_reward"],
                      "too_close_steps": int(round(sum(e["terms"].get("too_close", 0.0) for e in eps) / penalty)),
+                     "too_close_episodes": sum(e["terms"].get("too_close", 0.0) < 0 for e in eps),
                      "min_clearance_p10": float(np.percentile(clear, 10)),
                      "min_clearance_p50": float(np.percentile(clear, 50)),
                      "outcomes": dict(Counter(e["outcome"] for e in eps)), "seconds": time.perf_counter() - t0})
         r = rows[-1]
-        print(f"margin {margin:.2f} m: SR {r['success_rate']:.3f}, CPM {r['collisions_per_meter']:.4f}, "
+        print(f"{label}: SR {r['success_rate']:.3f}, CPM {r['collisions_per_meter']:.4f}, "
               f"NT {r['navigation_time']:.1f} s, normalised {r['normalized_reward']:.3f}, "
-              f"too-close steps {r['too_close_steps']}, min clearance p10 {r['min_clearance_p10']:.3f} "
+              f"too-close steps {r['too_close_steps']} in {r['too_close_episodes']} episodes, min clearance p10 {r['min_clearance_p10']:.3f} "
               f"p50 {r['min_clearance_p50']:.3f} m, {r['outcomes']} ({r['seconds']:.0f} s)", flush=True)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(json.dumps({"scenarios": args.scenarios, "rows": rows}, indent=1) + "\n")

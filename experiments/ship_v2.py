@@ -55,8 +55,13 @@ def collector(spec: dict) -> str:
         return ("the data-collection mix (the human-blind MPC drives and the frozen expert takes over "
                 f"near people; thresholds {spec.get('mix', 'default')}; docs/simulator.md)")
     if spec.get("expert"):
-        return (f"the expert with its planner changed to {spec['expert']} (more room around people than the "
-                "frozen expert; docs/simulator.md, \"An expert with more room\")")
+        from ratatouille.sim.collect import expert_changes
+        from ratatouille.sim.expert import ExpertConfig
+
+        changed = expert_changes(ExpertConfig(**spec["expert"]))
+        what = ", ".join(f"`{k}` {v:g}" if isinstance(v, float) else f"`{k}` {v}" for k, v in changed.items())
+        return (f"the expert with {what or 'no field'} changed from the frozen expert's planner "
+                "(docs/simulator.md, \"An expert with more room\")")
     return "the frozen expert (docs/simulator.md)"
 
 

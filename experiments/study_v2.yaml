@@ -13,15 +13,16 @@ datasets:
   # The 28k regime of the first study, cut from the same data by whole episodes, for the
   # data-regime comparison (same expert, same scenes' mix, a quarter of the samples).
   expert28k: {subset_of: expert100k, samples: 28000, seed: 0}
+  # The same scenes and seeds run by an expert that plans with more room: clearance margin 0.16 m
+  # at the first step, not 0.04 (experiments/expert_margin.py). On suite27_x10 the trained
+  # policies pass people closer than the reward's too-close distance (0.22 m) in half their
+  # episodes, and that penalty is most of their lost normalised reward
+  # (experiments/results/v2/too_close.json; docs/results.md).
+  expert100k_m16: {driver: expert, expert: {margin0: 0.16}, scenarios: suite27, repeats: 8, seed: 11,
+                   generated_train: 1250}
   # The paper's data-collection mix (MPC + expert override) on the same scenes and seeds, at the
   # paper's expert share: thresholds from experiments/mix_share.py (26.3 % expert actions on a
   # 98-episode pilot of these scenes; the default thresholds gave 54.9 %).
-  # The same episodes by an expert that plans with more room: clearance margin 0.16 m at the
-  # first step, not 0.04 (experiments/expert_margin.py). Trained policies pass people about 0.1 m
-  # closer than the frozen expert, inside the reward's too-close distance (0.22 m), and that
-  # penalty is nearly all of their lost normalised reward (experiments/results/v2/too_close.json).
-  expert100k_m16: {driver: expert, expert: {margin0: 0.16}, scenarios: suite27, repeats: 8, seed: 11,
-                   generated_train: 1250}
   mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250,
             mix: {take_cost: 60.0, release_cost: 20.0, release_steps: 1}}
 

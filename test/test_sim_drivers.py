@@ -195,3 +195,20 @@ def test_non_finite_chunk_stops_and_resets_the_executor():
             a = ex.step(c)
             want.append([np.clip(a[0], 0, 0.8), np.clip(a[1], -0.7, 0.7)])
     np.testing.assert_array_equal(actions, np.array(want))
+
+
+def test_a_resumed_collection_refuses_shards_of_another_expert(tmp_path):
+    """Shards record who collected them: resuming into the same directory with another expert
+    (a study dataset whose margin was edited) is refused, never merged; the same expert resumes."""
+    from ratatouille.sim.collect import collect
+    from ratatouille.sim.expert import ExpertConfig
+
+    sc = Scenario("line", PATHS[0], seeds=[5])
+    kw = dict(repeats=1, fresh=False, shard_dir=tmp_path / "shards", shard_episodes=1)
+    first = collect(ExpertConfig(margin0=0.1), [sc], tmp_path / "a.npz", **kw)
+    again = collect(ExpertConfig(margin0=0.1), [sc], tmp_path / "b.npz", **kw)   # every shard on disk
+    assert again["samples"] == first["samples"] > 0
+    with pytest.raises(ValueError, match=r"collected with .*expert\(margin0=0.1\)"):
+        collect("expert", [sc], tmp_path / "c.npz", **kw)
+    with pytest.raises(ValueError, match="finite number of metres"):
+        collect(ExpertConfig(margin0=float("nan")), [sc], tmp_path / "d.npz")

@@ -7,7 +7,6 @@ Register them on any argparse subparsers object with :func:`add_subcommands`;
 from __future__ import annotations
 
 import argparse
-import math
 from dataclasses import asdict
 import json
 import sys
@@ -227,8 +226,6 @@ def cmd_collect(args: argparse.Namespace) -> int:
             raise ValueError("--expert-margin is for --driver expert (the mix's expert stays the frozen one)")
     elif args.expert_margin is not None:
         from .expert import ExpertConfig
-        if not (math.isfinite(args.expert_margin) and args.expert_margin >= 0):
-            raise ValueError(f"--expert-margin must be a finite number of metres >= 0, got {args.expert_margin}")
         driver = ExpertConfig(margin0=args.expert_margin)
     stats = collect(driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
                     no_cw=args.no_cw, workers=args.workers, max_horizon=args.max_horizon,
@@ -296,7 +293,7 @@ def add_subcommands(sub) -> None:
     p.add_argument("--expert-margin", type=float, metavar="M",
                    help="expert: plan with this clearance margin at the first step, m (ExpertConfig.margin0; "
                         "default: the frozen expert's). Demonstrations with more room than the reward's "
-                        "too-close distance (docs/training.md)")
+                        "too-close distance (docs/simulator.md, \"An expert with more room\")")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
     p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")
     p.add_argument("--generated-train", type=int, default=0, metavar="N",

@@ -9,7 +9,9 @@ episodes) is skipped, so demonstrations never replay an evaluation episode.
 
 from __future__ import annotations
 
+import hashlib
 import json
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -84,6 +86,9 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
     if not isinstance(driver, (MixConfig, ExpertConfig)) and driver not in ("expert", "mix"):
         raise ValueError(f"collect needs driver 'expert', 'mix', a MixConfig or an ExpertConfig, got {driver!r}")
     if isinstance(driver, ExpertConfig):
+        m = driver.margin0
+        if not (isinstance(m, (int, float)) and np.isfinite(m) and m >= 0):
+            raise ValueError(f"the expert's margin0 must be a finite number of metres >= 0, got {m!r}")
         driver = ExpertDriver(driver)  # a driver instance travels to the workers as it is
     if repeats < 1 or shard_episodes < 1:
         raise ValueError("repeats and shard_episodes must be >= 1")
@@ -101,8 +106,24 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
     return stats
 
 
+def expert_changes(config: ExpertConfig) -> dict:
+    """The fields of ``config`` that differ from the frozen expert's (``ExpertConfig()``)."""
+    frozen = ExpertConfig()
+    return {f.name: getattr(config, f.name) for f in fields(ExpertConfig)
+            if getattr(config, f.name) != getattr(frozen, f.name)}
+
+
 def _label(driver) -> str:
-    return driver.name if isinstance(driver, ExpertDriver) else str(driver)
+    """What collected a shard, stable across runs: "expert", "expert(margin0=0.16)", the mix's config."""
+    if isinstance(driver, ExpertDriver):
+        changed = expert_changes(driver.config)
+        return "expert" + (f"({', '.join(f'{k}={v}' for k, v in changed.items())})" if changed else "")
+    return str(driver)
+
+
+def _items_digest(items) -> str:
+    return hashlib.sha1(json.dumps([[sc.spec(), seed] for sc, seed in items], sort_keys=True,
+                                   default=str).encode()).hexdigest()
 
 
 def _run_items(driver, items, ids, workers, state_config, max_horizon, success_only, progress_bar):
@@ -141,11 +162,21 @@ def _collect_shards(driver, items, shard_dir: Path, out: Path, shard_episodes, w
         # an old, shorter last shard for a complete one.
         stem = f"shard_{ids.start:06d}_{ids.stop:06d}"
         data_file, stats_file = shard_dir / f"{stem}.npz", shard_dir / f"{stem}.json"
+        # Each shard records what collected it and which episodes, so a resumed collection with
+        # another driver, expert or episode list is refused instead of merged (shards written
+        # before this record existed carry none and are taken as they are).
+        record = {"collector": _label(driver), "items": _items_digest([items[i] for i in ids]),
+                  "success_only": success_only, "max_horizon": max_horizon}
         if stats_file.exists():  # written after its data file: the shard is complete
             stats = json.loads(stats_file.read_text())
+            old = {k: stats[k] for k in record if k in stats}
+            if old and old != {k: record[k] for k in old}:
+                raise ValueError(f"{stats_file} was collected with {old}, not {record}: remove {shard_dir} "
+                                 "or collect into another directory")
         else:
             writer, stats = _run_items(driver, [items[i] for i in ids], ids, workers, state_config,
                                        max_horizon, success_only, False)
+            stats.update(record)
             stats["file"] = str(writer.save(data_file)) if len(writer) else None
             tmp = stats_file.with_name(stats_file.name + ".tmp")
             tmp.write_text(json.dumps(stats))
