@@ -20,7 +20,7 @@ of its last step (``last.pt``), so an earlier export cannot explain a gap. Write
 without the run directories keeps the recorded figures) and prints a table; docs/results.md's
 discussion (experiments/discussion_v2.md) cites it.
 
-    OMP_NUM_THREADS=1 python experiments/imitation_error.py [--samples 4096]
+    OMP_NUM_THREADS=1 python experiments/imitation_error.py [--samples 4096] [--only RUN,...]
 """
 
 from __future__ import annotations
@@ -91,7 +91,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--samples", type=int, default=4096, help="training states scored per run")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--only", default="", help="comma-separated run names (default: every finished run)")
     args = ap.parse_args(argv)
+    only = {n for n in args.only.split(",") if n}
     torch.set_num_threads(1)
     from ratatouille.learn.dataset import DemoDataset
     from ratatouille.policy.checkpoint import load_policy
@@ -105,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
     datasets: dict[str, DemoDataset] = {}
     scored = 0
     for run in study["runs"]:
+        if only and run["name"] not in only:
+            continue
         checkpoint, last = work / run["name"] / "policy.pt", work / run["name"] / "last.pt"
         data_path = work / "data" / f"{run['data']}.npz"
         if not checkpoint.exists() or not data_path.exists():
