@@ -8,12 +8,13 @@ number of successes give or take one episode, no collision where eval has none
 more than once, and mean progress (metres driven) within 25%.
 
 The episodes are ones whose eval outcome does not hang on a fine margin: the shipped policy
-reaches the goal on every one of each scenario's four suite seeds. On a marginal episode (eval
-collides or runs out of time near the goal) the stack's timing decides the outcome either way,
-and a loaded run once failed because the stack reached the goal on two episodes where eval had
-not. (The circles with people are marginal for the shipped policy: 7 of the 12 fail on their first
-seed, and the four checked on all four seeds reached the goal on 2 or 3. So the circles here are
-empty and the people are on the straight path.)
+reaches the goal on every one of each scenario's four suite seeds (checked with `ratatouille eval`
+whenever a policy is shipped). On a marginal episode (eval collides or runs out of time near the
+goal) the stack's timing decides the outcome either way, and a loaded run once failed because the
+stack reached the goal on two episodes where eval had not. (The circles with people are marginal
+for the shipped policies so far, so the circles here are empty and the people are on the straight
+path: one standing, three walking. `straight_s2_d3`, used before, is marginal for the policy
+shipped in stop 16: it passes the goal on one of its four seeds.)
 """
 
 from pathlib import Path
@@ -23,7 +24,7 @@ import pytest
 from ros_harness import ROOT, unique_domain
 
 MODEL = ROOT / "models" / "ratatouille_cpu.pt"
-SCENARIOS = ("straight_s2_d3", "circle_cw_s1_d0", "circle_ccw_s1_d0")
+SCENARIOS = ("straight_s1_d3", "circle_cw_s1_d0", "circle_ccw_s1_d0")
 
 
 @pytest.mark.skipif(not MODEL.exists(), reason="the shipped model is not in models/")
