@@ -41,6 +41,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scenarios", default="validation")
     ap.add_argument("--workers", type=int, default=1)
     args = ap.parse_args(argv)
+    import torch
+
+    torch.set_num_threads(1)   # the checkpoints' forward passes: one thread on the 2-core machine
     scenarios = load_scenarios(args.scenarios)
     reference = expert_reference(scenarios, args.workers)  # the frozen expert, cached
     penalty = RewardConfig().too_close

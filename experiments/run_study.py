@@ -77,9 +77,10 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         raise ValueError(f"dataset {name}: 'expert:' sets the expert driver's planner; its driver is {spec.get('driver')!r}")
     if path.exists():
         recorded = RESULTS / f"data_{name}.json"
-        if recorded.exists() and json.loads(recorded.read_text()).get("spec") != spec:
-            raise ValueError(f"dataset {name}: {path} was collected with {json.loads(recorded.read_text())['spec']}, "
-                             f"the study now says {spec}; remove it (and its shards) or name the new one differently")
+        collected_with = json.loads(recorded.read_text()).get("spec") if recorded.exists() else None
+        if collected_with is not None and collected_with != spec:
+            raise ValueError(f"dataset {name}: {path} was collected with {collected_with}, the study now says "
+                             f"{spec}; remove it (and its shards) or name the new one differently")
         return path
     path.parent.mkdir(parents=True, exist_ok=True)
     print(f"[study] collecting dataset {name}: {spec}", flush=True)

@@ -21,7 +21,7 @@ from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
 from .drivers import ExpertDriver, MixConfig
 from .expert import ExpertConfig
-from .evaluate import run_parallel
+from .evaluate import _episode_key, run_parallel
 from .scenarios import Scenario
 
 
@@ -122,8 +122,8 @@ def _label(driver) -> str:
 
 
 def _items_digest(items) -> str:
-    return hashlib.sha1(json.dumps([[sc.spec(), seed] for sc, seed in items], sort_keys=True,
-                                   default=str).encode()).hexdigest()
+    """One hash of the episodes' own keys (the expert-reference cache's: spec, seed, sim version)."""
+    return hashlib.sha1("".join(_episode_key(sc, seed) for sc, seed in items).encode()).hexdigest()
 
 
 def _run_items(driver, items, ids, workers, state_config, max_horizon, success_only, progress_bar):
