@@ -123,10 +123,15 @@ def test_a_bev_policy_sees_the_crowd_in_the_range_image(tmp_path):
                                 START_TIMEOUT), proc.log()[-3000:]
         meta_pub.publish(String(data=renderer.meta.to_json()))
 
-        # no scan yet: a state gets a zero command and the reason
-        msg, state = _state(probe, 2)
-        pub.publish(msg)
-        assert probe.spin_until(lambda: "no LiDAR scan" in proc.log(), 30.0), proc.log()[-3000:]
+        # no scan yet: a fresh state gets a zero command and the reason. A state is restamped and
+        # sent again every few seconds: on a loaded machine one can reach the node more than 0.5 s
+        # after its stamp, and a stale state is refused before the scan is looked for.
+        for _ in range(6):
+            msg, state = _state(probe, 2)
+            pub.publish(msg)
+            if probe.spin_until(lambda: "no LiDAR scan" in proc.log(), 5.0):
+                break
+        assert "no LiDAR scan" in proc.log(), proc.log()[-3000:]
         assert not chunks
 
         def scan_msg():
