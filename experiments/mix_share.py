@@ -11,7 +11,13 @@ and reports, per setting, the expert share of the goal-reaching episodes (what `
 nearest the target is written to ``experiments/results/v2/mix_share.json``; the study's
 ``mix100k`` dataset uses it.
 
+``--dataset`` pilots another mix dataset of the study (its scenes, seeds and ``expert:``
+mapping) and writes ``mix_share_<dataset>.json``; ``--grid`` replaces the settings. An expert
+with a larger margin scores the MPC's plans as costlier, so it needs higher thresholds for the
+same share.
+
     OMP_NUM_THREADS=1 python experiments/mix_share.py [--every 15] [--workers 1]
+    OMP_NUM_THREADS=1 python experiments/mix_share.py --dataset mix100k_m16 --grid 60,20,1 120,40,1
 """
 
 from __future__ import annotations
@@ -60,17 +66,26 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--every", type=int, default=15, help="pilot: every k-th episode of mix100k's spec")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--target", type=float, default=TARGET)
+    ap.add_argument("--dataset", default="mix100k", help="the study's mix dataset whose spec is piloted")
+    ap.add_argument("--grid", nargs="+", metavar="TAKE,RELEASE,STEPS", help=f"settings (default {GRID})")
     args = ap.parse_args(argv)
+    from ratatouille.sim.collect import collection_driver
     from ratatouille.sim.drivers import MixConfig
     from ratatouille.sim.evaluate import run_parallel
+    from ratatouille.sim.expert import ExpertConfig
 
-    spec = yaml.safe_load(STUDY.read_text())["datasets"]["mix100k"]
+    spec = yaml.safe_load(STUDY.read_text())["datasets"][args.dataset]
+    if spec.get("driver") != "mix":
+        ap.error(f"dataset {args.dataset} is not collected by the mix")
+    expert = ExpertConfig(**spec["expert"]) if spec.get("expert") else None
+    grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
+    out = OUT if args.dataset == "mix100k" else OUT.with_name(f"mix_share_{args.dataset}.json")
     items = pilot_items(spec, args.every)
     rows = []
-    for take, release, steps in GRID:
+    for take, release, steps in grid:
         cfg = MixConfig(take_cost=take, release_cost=release, release_steps=steps)
         t0 = time.perf_counter()
-        results, _ = run_parallel(cfg, items, args.workers)
+        results, _ = run_parallel(collection_driver(cfg, expert), items, args.workers)
         share, kept, kept_steps = kept_share(results)
         rows.append({"take_cost": take, "release_cost": release, "release_steps": steps,
                      "expert_share_kept": share, "episodes": len(results), "goal": kept, "kept_steps": kept_steps,
@@ -78,12 +93,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{cfg}: expert share {share:.3f} over {kept}/{len(results)} goal episodes, "
               f"outcomes {rows[-1]['outcomes']} ({rows[-1]['seconds']:.0f} s)", flush=True)
     best = min(rows, key=lambda r: abs(r["expert_share_kept"] - args.target))
-    doc = {"target": args.target, "pilot_every": args.every, "pilot_episodes": len(items), "grid": rows,
+    doc = {"dataset": args.dataset, "expert": spec.get("expert") or {}, "target": args.target,
+           "pilot_every": args.every, "pilot_episodes": len(items), "grid": rows,
            "chosen": {k: best[k] for k in ("take_cost", "release_cost", "release_steps")},
            "chosen_share": best["expert_share_kept"]}
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(doc, indent=1) + "\n")
-    print(f"chosen {doc['chosen']} (pilot share {best['expert_share_kept']:.3f}); wrote {OUT}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=1) + "\n")
+    print(f"chosen {doc['chosen']} (pilot share {best['expert_share_kept']:.3f}); wrote {out}")
     return 0
 
 

@@ -73,8 +73,6 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
     from ratatouille.sim.scenarios import load_scenarios
 
     path = dataset_path(name)
-    if spec.get("expert") and spec.get("driver") != "expert":
-        raise ValueError(f"dataset {name}: 'expert:' sets the expert driver's planner; its driver is {spec.get('driver')!r}")
     if path.exists():
         recorded = RESULTS / f"data_{name}.json"
         collected_with = json.loads(recorded.read_text()).get("spec") if recorded.exists() else None
@@ -96,10 +94,11 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         if driver == "mix" and spec.get("mix"):           # the mix with its own thresholds
             from ratatouille.sim.drivers import MixConfig
             driver = MixConfig(**spec["mix"])
-        if driver == "expert" and spec.get("expert"):     # the expert with its own planner parameters
+        expert = None
+        if spec.get("expert"):     # the expert (alone or the mix's) with its own planner parameters
             from ratatouille.sim.expert import ExpertConfig
-            driver = ExpertConfig(**spec["expert"])
-        stats = collect(driver, load_scenarios(spec["scenarios"]), path, repeats=spec["repeats"],
+            expert = ExpertConfig(**spec["expert"])
+        stats = collect(driver, load_scenarios(spec["scenarios"]), path, expert=expert, repeats=spec["repeats"],
                         seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
                         extra=extra, progress_bar=True,
                         shard_dir=WORK / "data" / f"{name}_shards" if extra else None)

@@ -25,6 +25,12 @@ datasets:
   # 98-episode pilot of these scenes; the default thresholds gave 54.9 %).
   mix100k: {driver: mix, scenarios: suite27, repeats: 8, seed: 11, generated_train: 1250,
             mix: {take_cost: 60.0, release_cost: 20.0, release_steps: 1}}
+  # The mix with expert100k_m16's roomier expert, which both drives and judges the takeovers. It
+  # scores the MPC's plans as costlier, so its thresholds are tuned again to the paper's share:
+  # take 65 gave 28.9 % on the 98-episode pilot, take 70 20.8 % with 23 collisions
+  # (experiments/results/v2/mix_share_mix100k_m16.json).
+  mix100k_m16: {driver: mix, expert: {margin0: 0.16}, scenarios: suite27, repeats: 8, seed: 11,
+                generated_train: 1250, mix: {take_cost: 65.0, release_cost: 22.0, release_steps: 1}}
 
 evaluation: {scenarios: [suite27_x10, generated_test]}
 
@@ -61,3 +67,6 @@ runs:
   - {name: h1_s0,              preset: h1,              data: expert100k, seed: 0}
   - {name: ratatouille_28k_s0, preset: ratatouille,     data: expert28k,  seed: 0}
   - {name: ratatouille_mix_s0, preset: ratatouille,     data: mix100k,    seed: 0}
+  # The two data fixes together: the mix's path-following data (ratatouille_mix_s0's SR) with the
+  # roomier expert's clearance (paper_wd_m16_s0's normalised reward), on the shipped recipe.
+  - {name: paper_wd_mix_m16_s0, preset: paper_weight_decay, data: mix100k_m16, seed: 0}

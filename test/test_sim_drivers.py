@@ -86,6 +86,35 @@ def test_an_expert_with_a_larger_margin_passes_with_more_room_in_collect_workers
         collect(ExpertDriver(), [sc], tmp_path / "e.npz")
 
 
+def test_the_mix_runs_its_expert_with_a_larger_margin_in_collect_workers(tmp_path):
+    """``collect("mix", expert=...)`` (a study mix dataset with an ``expert:`` mapping) puts that
+    expert inside the mix, also in worker processes: the roomier expert passes the standing person
+    with at least 0.1 m more clearance than the frozen expert's mix at the same thresholds. Its shards
+    record the expert, so a resume with the frozen expert's mix is refused, and one with the same
+    roomy mix reuses them."""
+    from ratatouille.sim.collect import collect, collection_driver
+    from ratatouille.sim.expert import ExpertConfig
+
+    sc = Scenario("block", PATHS[0], static=1, static_positions=[[4.0, 0.0]], seeds=[3, 4])
+    roomy = ExpertConfig(margin0=0.2)
+    kw = dict(repeats=1, fresh=False, workers=2, shard_dir=tmp_path / "shards", shard_episodes=1)
+    frozen = collect("mix", [sc], tmp_path / "f.npz", repeats=1, fresh=False, workers=2)
+    stats = collect("mix", [sc], tmp_path / "r.npz", expert=roomy, **kw)
+    assert frozen["kept"] == stats["kept"] == 2 and 0.0 < stats["expert_share"] < 1.0
+    f_runs, _ = run_parallel(MixDriver(), [(sc, 3), (sc, 4)], workers=2)
+    r_runs, _ = run_parallel(collection_driver("mix", roomy), [(sc, 3), (sc, 4)], workers=2)
+    for f, r in zip(f_runs, r_runs):
+        assert r.outcome == f.outcome == "goal" and r.min_clearance > f.min_clearance + 0.1
+    again = collect(MixConfig(), [sc], tmp_path / "r2.npz", expert=roomy, **kw)   # every shard on disk
+    assert again["samples"] == stats["samples"]
+    with pytest.raises(ValueError, match=r"collected with .*with expert\(margin0=0.2\)"):
+        collect("mix", [sc], tmp_path / "c.npz", **kw)
+    # The frozen expert, given explicitly, is the plain mix: its spec, not a new driver.
+    assert collection_driver("mix", ExpertConfig()) == "mix"
+    with pytest.raises(ValueError, match="two experts"):
+        collection_driver(ExpertConfig(margin0=0.1), roomy)
+
+
 @pytest.mark.slow
 def test_expert_meets_the_quality_bar_on_suite27():
     res, _ = run_parallel("expert", episodes(load_scenarios("suite27")), workers=2)

@@ -111,15 +111,16 @@ def test_collect_writes_a_dataset(small, tmp_path, capsys):
 
 
 def test_collect_cli_expert_margin(small, tmp_path, capsys):
-    """``--expert-margin`` collects with the expert alone; with the mix, or a negative margin, it is
+    """``--expert-margin`` collects with the expert alone or inside the mix; a negative margin is
     refused with a message (exit status 2), never silently ignored."""
     out = tmp_path / "d.npz"
     args = ["collect", "--scenarios", str(small), "--repeats", "1", "--no-cw", "--out", str(out), "--no-progress"]
     assert main([*args, "--driver", "expert", "--expert-margin", "0.12"]) == 0
     stats = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert stats["expert_share"] == 1.0 and stats["samples"] == len(DemoDataset.load(out)) > 0
-    assert main([*args, "--driver", "mix", "--expert-margin", "0.12"]) == 2
-    assert "--expert-margin is for --driver expert" in capsys.readouterr().err
+    assert main([*args, "--driver", "mix", "--expert-margin", "0.12"]) == 0
+    stats = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert 0.0 < stats["expert_share"] <= 1.0 and stats["samples"] == len(DemoDataset.load(out)) > 0
     assert main([*args, "--driver", "expert", "--expert-margin", "-0.1"]) == 2
     assert "finite number of metres" in capsys.readouterr().err
 

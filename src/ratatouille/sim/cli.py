@@ -218,16 +218,14 @@ def cmd_collect(args: argparse.Namespace) -> int:
         from .generator import generate
         extra = generate("train", args.generated_train, first=args.generated_first)
     scenarios = load_scenarios(args.scenarios) if args.repeats > 0 else []
-    driver = args.driver
+    driver, expert = args.driver, None
     if driver == "mix":
         from .drivers import MixConfig
         driver = MixConfig(args.take_cost, args.release_cost, args.release_steps)
-        if args.expert_margin is not None:
-            raise ValueError("--expert-margin is for --driver expert (the mix's expert stays the frozen one)")
-    elif args.expert_margin is not None:
+    if args.expert_margin is not None:
         from .expert import ExpertConfig
-        driver = ExpertConfig(margin0=args.expert_margin)
-    stats = collect(driver, scenarios, args.out, repeats=max(args.repeats, 1), seed=args.seed,
+        expert = ExpertConfig(margin0=args.expert_margin)
+    stats = collect(driver, scenarios, args.out, expert=expert, repeats=max(args.repeats, 1), seed=args.seed,
                     no_cw=args.no_cw, workers=args.workers, max_horizon=args.max_horizon,
                     success_only=args.success_only, progress_bar=not args.no_progress, extra=extra,
                     shard_dir=args.shards, shard_episodes=args.shard_episodes)
@@ -291,8 +289,8 @@ def add_subcommands(sub) -> None:
                    help="mix: ... and hands back once that cost stays below this")
     p.add_argument("--release-steps", type=int, default=mix.release_steps, help="mix: ... for this many steps")
     p.add_argument("--expert-margin", type=float, metavar="M",
-                   help="expert: plan with this clearance margin at the first step, m (ExpertConfig.margin0; "
-                        "default: the frozen expert's). Demonstrations with more room than the reward's "
+                   help="the expert (alone, or the mix's) plans with this clearance margin at the first step, m "
+                        "(ExpertConfig.margin0; default: the frozen expert's). Demonstrations with more room than the reward's "
                         "too-close distance (docs/simulator.md, \"An expert with more room\")")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
     p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")

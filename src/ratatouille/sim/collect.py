@@ -19,7 +19,7 @@ import numpy as np
 from ratatouille.core.sources import SOURCE_EXPERT
 from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
-from .drivers import ExpertDriver, MixConfig
+from .drivers import ExpertDriver, MixConfig, MixDriver
 from .expert import ExpertConfig
 from .evaluate import _episode_key, run_parallel
 from .scenarios import Scenario
@@ -51,7 +51,7 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
             no_cw: bool = False, workers: int = 1, state_config: StateConfig = StateConfig(),
             max_horizon: int = 5, success_only: bool = False, progress_bar: bool = False,
             fresh: bool = True, extra: list[Scenario] = (), shard_dir: str | Path | None = None,
-            shard_episodes: int = 100) -> dict:
+            shard_episodes: int = 100, expert: ExpertConfig | None = None) -> dict:
     """Collect demonstrations into ``out`` (the core library's ``.npz`` dataset format).
 
     Parameters
@@ -61,6 +61,10 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
         the defaults); an :class:`~ratatouille.sim.expert.ExpertConfig` runs the expert with
         those planner parameters ("expert": the frozen expert's). The normalised reward is
         always measured against the frozen expert, whichever expert collected the data.
+    expert : ExpertConfig, optional
+        The planner parameters of the expert that drives: alone (``"expert"``) or inside the mix,
+        where it also judges when to take over. Default: the frozen expert's (or, for the
+        expert alone, the ``driver``'s own ExpertConfig).
     scenarios : list of Scenario
         Scenario types; their seeds are replaced by ``repeats`` fresh ones (see module doc)
         unless ``fresh`` is False, when each listed seed is one episode.
@@ -83,13 +87,7 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
         Counts: episodes run and kept, samples, the share of expert actions,
         outcomes, and the output path.
     """
-    if not isinstance(driver, (MixConfig, ExpertConfig)) and driver not in ("expert", "mix"):
-        raise ValueError(f"collect needs driver 'expert', 'mix', a MixConfig or an ExpertConfig, got {driver!r}")
-    if isinstance(driver, ExpertConfig):
-        m = driver.margin0
-        if not (isinstance(m, (int, float)) and np.isfinite(m) and m >= 0):
-            raise ValueError(f"the expert's margin0 must be a finite number of metres >= 0, got {m!r}")
-        driver = ExpertDriver(driver)  # a driver instance travels to the workers as it is
+    driver = collection_driver(driver, expert)
     if repeats < 1 or shard_episodes < 1:
         raise ValueError("repeats and shard_episodes must be >= 1")
     items, n_scenarios = collection_items(scenarios, repeats, seed, no_cw, fresh, extra)
@@ -106,6 +104,29 @@ def collect(driver: str | MixConfig | ExpertConfig, scenarios: list[Scenario], o
     return stats
 
 
+def collection_driver(driver: str | MixConfig | ExpertConfig, expert: ExpertConfig | None = None):
+    """The driver :func:`collect` runs: a picklable spec or driver instance for the workers.
+
+    ``"mix"`` and a :class:`MixConfig` with the frozen expert stay specs (their shards' record
+    is unchanged); any other expert goes inside a :class:`ExpertDriver` or :class:`MixDriver`.
+    """
+    if not isinstance(driver, (MixConfig, ExpertConfig)) and driver not in ("expert", "mix"):
+        raise ValueError(f"collect needs driver 'expert', 'mix', a MixConfig or an ExpertConfig, got {driver!r}")
+    if isinstance(driver, ExpertConfig):
+        if expert is not None and expert != driver:
+            raise ValueError(f"two experts given: driver {driver} and expert {expert}")
+        expert, driver = driver, "expert"
+    if expert is not None:
+        m = expert.margin0
+        if not (isinstance(m, (int, float)) and np.isfinite(m) and m >= 0):
+            raise ValueError(f"the expert's margin0 must be a finite number of metres >= 0, got {m!r}")
+    if driver == "expert":
+        return ExpertDriver(expert) if expert is not None else driver
+    if expert is None or not expert_changes(expert):
+        return driver
+    return MixDriver(expert, MixConfig() if driver == "mix" else driver)
+
+
 def expert_changes(config: ExpertConfig) -> dict:
     """The fields of ``config`` that differ from the frozen expert's (``ExpertConfig()``)."""
     frozen = ExpertConfig()
@@ -114,10 +135,15 @@ def expert_changes(config: ExpertConfig) -> dict:
 
 
 def _label(driver) -> str:
-    """What collected a shard, stable across runs: "expert", "expert(margin0=0.16)", the mix's config."""
+    """What collected a shard, stable across runs: "expert", "expert(margin0=0.16)", the mix's config
+    (and its expert's changes)."""
+    def changes(config):
+        changed = expert_changes(config)
+        return f"({', '.join(f'{k}={v}' for k, v in changed.items())})" if changed else ""
     if isinstance(driver, ExpertDriver):
-        changed = expert_changes(driver.config)
-        return "expert" + (f"({', '.join(f'{k}={v}' for k, v in changed.items())})" if changed else "")
+        return "expert" + changes(driver.config)
+    if isinstance(driver, MixDriver):
+        return f"{driver.mix} with expert{changes(driver.expert_config)}"
     return str(driver)
 
 
