@@ -141,6 +141,9 @@ def section() -> str:
                                                     if d else "not collected yet | | |"))
     done = [r["name"] for r in study["runs"] if r["name"] in results]
     pairs = [(f"base_s{k}", f"ratatouille_s{k}") for k in range(3)]
+    # The shipped recipe (Ratatouille at the paper's weight decay) against Base, each pair on one
+    # dataset and seed: the goal's "Ratatouille ahead of Base" for the recipe that ships.
+    shipped_pairs = [("base_s0", "paper_wd_s0"), ("base_s1", "paper_wd_s1"), ("base_m16_s0", "paper_wd_m16_s0")]
     parts = [
         "## At scale: 100k samples, `cpu_long` (study v2)\n",
         "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",
@@ -155,6 +158,9 @@ def section() -> str:
         "### Every run, on the test sets\n", "\n".join(run_rows(study, results, sets)), "",
         "### Base vs Ratatouille, paired on the same episodes\n",
         "\n".join(paired_rows(results, pairs, sets)), "",
+        "The shipped recipe (`paper_weight_decay`: Ratatouille at the paper's weight decay) against "
+        "Base, on the same data and seed:\n",
+        "\n".join(paired_rows(results, shipped_pairs, sets)), "",
         "### SCAND: the bird's-eye-view baseline (docs/scand.md)\n",
         "Seed 0 of each, the same data, schedule and test sets; SR with its 95 % interval.\n",
         "\n".join(scand_lines(results, sets)), "",

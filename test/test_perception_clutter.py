@@ -94,3 +94,22 @@ def test_realistic_frames_mix_sensors_and_carry_people():
     assert widths <= {512, 1024, 2048} and 1024 in widths
     assert sum(int((~f.box_ignore).sum()) for f in frames) >= 10
     assert REALISTIC_SENSOR.exposure == "ouster"
+
+
+def test_sensor_shares_reweight_the_realistic_sensors():
+    """``--sensor-shares`` (a detector run weighted to the OS1-128's 2,048-column frames): the
+    default keeps the table's shares (and so the very frames of earlier sets); all weight on one
+    sensor renders every frame with it; malformed weights are refused before any rendering."""
+    from ratatouille.perception.synth_data import REALISTIC_SENSORS, sensor_shares
+
+    np.testing.assert_allclose(sensor_shares(""), [s[3] for s in REALISTIC_SENSORS])
+    np.testing.assert_allclose(sensor_shares("3,1,1,1,1").sum(), 1.0)
+    a = make_realistic_frames(3, 3, sim_share=0.0)
+    b = make_realistic_frames(3, 3, sim_share=0.0, shares="0.6,0.1,0.1,0.1,0.1")
+    for fa, fb in zip(a, b):
+        np.testing.assert_array_equal(fa.range, fb.range)
+    only_2048 = make_realistic_frames(3, 3, sim_share=0.0, shares="0,0,0,1,1")
+    assert {f.range.shape[1] for f in only_2048} == {2048}
+    for bad in ("1,1", "1,1,1,1,x", "0,0,0,0,0", "1,1,1,1,-1", "1,1,1,1,nan"):
+        with pytest.raises(ValueError, match="sensor shares"):
+            sensor_shares(bad)

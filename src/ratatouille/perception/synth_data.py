@@ -84,13 +84,31 @@ def make_frames(seed: int, count: int, renderer: Renderer | None = None, sim_sha
     return frames
 
 
+def sensor_shares(text: str) -> np.ndarray:
+    """The weights of :data:`REALISTIC_SENSORS` from ``"w1,w2,..."`` (one per sensor, in its
+    order; ``""``: the table's own shares), normalised to sum 1."""
+    if not text:
+        w = np.array([s[3] for s in REALISTIC_SENSORS], dtype=float)
+    else:
+        try:
+            w = np.array([float(x) for x in text.split(",")])
+        except ValueError:
+            raise ValueError(f"sensor shares must be comma-separated numbers, got {text!r}") from None
+    if len(w) != len(REALISTIC_SENSORS) or not np.all(np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
+        names = ", ".join(f"{p} {c} cols at {h} m" for p, c, h, _ in REALISTIC_SENSORS)
+        raise ValueError(f"sensor shares need {len(REALISTIC_SENSORS)} finite weights >= 0, not all 0 "
+                         f"({names}), got {text!r}")
+    return w / w.sum()
+
+
 def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_share: float = 0.2,
-                          progress: bool = False) -> list[Frame]:
+                          progress: bool = False, shares: str = "") -> list[Frame]:
     """``count`` frames of set ``seed`` in the realistic worlds (:func:`~.clutter.realistic_scene`:
     streets, rooms, plazas with cars, trees, signs, furniture, bicycles, groups, cyclists), seen by
     the sensors of :data:`REALISTIC_SENSORS` with :data:`REALISTIC_SENSOR`; ``v1_share`` of them are
     the first renderer's scenes and ``sim_share`` simulator episodes (OS0-128, 1024 columns), in
-    the same sensor model. Frames differ in width (512 / 1024 / 2048)."""
+    the same sensor model. Frames differ in width (512 / 1024 / 2048). ``shares`` reweights the
+    sensors (:func:`sensor_shares`); with the default the sets are the ones every model card cites."""
     from dataclasses import replace
 
     from .clutter import realistic_scene
@@ -106,14 +124,14 @@ def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_shar
     base = int(seed) * SEED_STRIDE
     n_sim = int(round(count * sim_share))
     frames = _sim_frames(base + 50_000, n_sim, renderer_for("OS-0-128", 1024, 0.55)) if n_sim else []
-    shares = np.array([s[3] for s in REALISTIC_SENSORS])
+    p_sensor = sensor_shares(shares)
     it = range(count - n_sim)
     if progress:
         from tqdm import tqdm
         it = tqdm(it, desc="render", leave=False)
     for i in it:
         rng = np.random.default_rng(base + i)
-        prod, width, height, _ = REALISTIC_SENSORS[int(rng.choice(len(shares), p=shares / shares.sum()))]
+        prod, width, height, _ = REALISTIC_SENSORS[int(rng.choice(len(p_sensor), p=p_sensor))]
         ren = renderer_for(prod, width, height)
         scene = random_scene(rng, ren.ground_z) if rng.random() < v1_share else realistic_scene(rng, ren.ground_z)
         frames.append(ren.render(scene, rng))

@@ -25,6 +25,8 @@ class DetectorTrainConfig:
     threads: int = 2
     init: str = ""                  # start from this checkpoint's weights (fine-tuning / continuing)
     world: str = "v1"               # synthetic frames: "v1" (random_scene) or "realistic" (clutter.py, REALISTIC_SENSOR)
+    sensor_shares: str = ""         # realistic training frames: weights of synth_data.REALISTIC_SENSORS ("" = its shares;
+                                    # validation frames keep them, so validation stays comparable across runs)
     backgrounds: str = ""           # directory of people-free real scans (real_data.py) to composite people into
     background_names: str = ""      # comma-separated scans of it to train on (default: all but val_backgrounds)
     val_backgrounds: str = ""       # comma-separated scans held out for the false-positive figure and threshold

@@ -31,7 +31,7 @@ import torch
 from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
-from .synth_data import make_frames, make_realistic_frames, make_renderer
+from .synth_data import make_frames, make_realistic_frames, make_renderer, sensor_shares
 from .train_config import DetectorTrainConfig
 from .yolox import YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
 from .yolox.loading import load_yolox_state_dict
@@ -181,15 +181,16 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
-    # The --init checkpoint is checked before minutes of frame generation.
+    # The --init checkpoint and the sensor shares are checked before minutes of frame generation.
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
+    sensor_shares(cfg.sensor_shares)
     t_start = time.time()
     if cfg.world == "v1":
         renderer = make_renderer(cfg.width)
         train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
         val_frames = make_frames(cfg.val_seed, cfg.val_frames, renderer)
     elif cfg.world == "realistic":
-        train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress)
+        train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress, shares=cfg.sensor_shares)
         val_frames = make_realistic_frames(cfg.val_seed, cfg.val_frames)
     else:
         raise ValueError(f"world must be 'v1' or 'realistic', got {cfg.world!r}")
