@@ -48,8 +48,10 @@ def pilot_items(spec: dict, every: int) -> list:
     from ratatouille.sim.generator import generate
     from ratatouille.sim.scenarios import load_scenarios
 
-    extra = generate("train", spec["generated_train"]) if spec.get("generated_train") else []
-    items, _ = collection_items(load_scenarios(spec["scenarios"]), spec["repeats"], spec["seed"], extra=extra)
+    extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0)) \
+        if spec.get("generated_train") else []
+    items, _ = collection_items(load_scenarios(spec["scenarios"]), spec["repeats"], spec["seed"],
+                                no_cw=spec.get("no_cw", False), extra=extra)
     return items[::every]
 
 
@@ -63,7 +65,7 @@ def kept_share(results) -> tuple[float, int, int]:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--every", type=int, default=15, help="pilot: every k-th episode of mix100k's spec")
+    ap.add_argument("--every", type=int, default=15, help="pilot: every k-th episode of the dataset's spec")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--target", type=float, default=TARGET)
     ap.add_argument("--dataset", default="mix100k", help="the study's mix dataset whose spec is piloted")
@@ -78,7 +80,10 @@ def main(argv: list[str] | None = None) -> int:
     if spec.get("driver") != "mix":
         ap.error(f"dataset {args.dataset} is not collected by the mix")
     expert = ExpertConfig(**spec["expert"]) if spec.get("expert") else None
-    grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
+    try:
+        grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
+    except ValueError:
+        ap.error(f"--grid takes TAKE,RELEASE,STEPS settings, got {args.grid}")
     out = OUT if args.dataset == "mix100k" else OUT.with_name(f"mix_share_{args.dataset}.json")
     items = pilot_items(spec, args.every)
     rows = []

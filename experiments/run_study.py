@@ -97,7 +97,10 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         expert = None
         if spec.get("expert"):     # the expert (alone or the mix's) with its own planner parameters
             from ratatouille.sim.expert import ExpertConfig
-            expert = ExpertConfig(**spec["expert"])
+            try:
+                expert = ExpertConfig(**spec["expert"])
+            except TypeError as e:   # an unknown key
+                raise ValueError(f"dataset {name}: 'expert:' {spec['expert']} is not ExpertConfig's fields: {e}") from None
         stats = collect(driver, load_scenarios(spec["scenarios"]), path, expert=expert, repeats=spec["repeats"],
                         seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
                         extra=extra, progress_bar=True,

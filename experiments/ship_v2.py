@@ -51,17 +51,20 @@ def candidates(study: dict, results: dict) -> list[dict]:
 
 def collector(spec: dict) -> str:
     """Who collected a dataset, in the card's words."""
-    if spec["driver"] == "mix":
-        return ("the data-collection mix (the human-blind MPC drives and the frozen expert takes over "
-                f"near people; thresholds {spec.get('mix', 'default')}; docs/simulator.md)")
+    expert = "the frozen expert"
     if spec.get("expert"):
-        from ratatouille.sim.collect import expert_changes
+        from ratatouille.sim.collect import checked_expert, expert_changes
         from ratatouille.sim.expert import ExpertConfig
 
-        changed = expert_changes(ExpertConfig(**spec["expert"]))
+        changed = expert_changes(checked_expert(ExpertConfig(**spec["expert"])))
         what = ", ".join(f"`{k}` {v:g}" if isinstance(v, float) else f"`{k}` {v}" for k, v in changed.items())
-        return (f"the expert with {what or 'no field'} changed from the frozen expert's planner "
-                "(docs/simulator.md, \"An expert with more room\")")
+        if what:
+            expert = f"the expert with {what} changed from the frozen expert's planner"
+    if spec["driver"] == "mix":
+        return (f"the data-collection mix (the human-blind MPC drives and {expert} takes over "
+                f"near people; thresholds {spec.get('mix', 'default')}; docs/simulator.md)")
+    if expert != "the frozen expert":
+        return f"{expert} (docs/simulator.md, \"An expert with more room\")"
     return "the frozen expert (docs/simulator.md)"
 
 

@@ -96,7 +96,7 @@ def test_realistic_frames_mix_sensors_and_carry_people():
     assert REALISTIC_SENSOR.exposure == "ouster"
 
 
-def test_sensor_shares_reweight_the_realistic_sensors():
+def test_sensor_shares_reweight_the_realistic_sensors(tmp_path):
     """``--sensor-shares`` (a detector run weighted to the OS1-128's 2,048-column frames): the
     default keeps the table's shares (and so the very frames of earlier sets); all weight on one
     sensor renders every frame with it; malformed weights are refused before any rendering."""
@@ -105,6 +105,7 @@ def test_sensor_shares_reweight_the_realistic_sensors():
     np.testing.assert_allclose(sensor_shares(""), [s[3] for s in REALISTIC_SENSORS])
     np.testing.assert_allclose(sensor_shares("3,1,1,1,1").sum(), 1.0)
     a = make_realistic_frames(3, 3, sim_share=0.0)
+    assert [f.range.shape[1] for f in a] == [512, 1024, 2048]    # set 3's sensors before the option
     b = make_realistic_frames(3, 3, sim_share=0.0, shares="0.6,0.1,0.1,0.1,0.1")
     for fa, fb in zip(a, b):
         np.testing.assert_array_equal(fa.range, fb.range)
@@ -113,3 +114,11 @@ def test_sensor_shares_reweight_the_realistic_sensors():
     for bad in ("1,1", "1,1,1,1,x", "0,0,0,0,0", "1,1,1,1,-1", "1,1,1,1,nan"):
         with pytest.raises(ValueError, match="sensor shares"):
             sensor_shares(bad)
+    # train-detector refuses them before rendering anything: malformed, or for the v1 world
+    from ratatouille.perception.train_config import DetectorTrainConfig
+    from ratatouille.perception.train_detector import train_detector
+
+    with pytest.raises(ValueError, match="sensor shares"):
+        train_detector(DetectorTrainConfig(world="realistic", sensor_shares="1,2"), tmp_path / "a")
+    with pytest.raises(ValueError, match="realistic world's sensors"):
+        train_detector(DetectorTrainConfig(world="v1", sensor_shares="1,1,1,1,1"), tmp_path / "b")

@@ -92,7 +92,7 @@ def test_the_mix_runs_its_expert_with_a_larger_margin_in_collect_workers(tmp_pat
     with at least 0.1 m more clearance than the frozen expert's mix at the same thresholds. Its shards
     record the expert, so a resume with the frozen expert's mix is refused, and one with the same
     roomy mix reuses them."""
-    from ratatouille.sim.collect import collect, collection_driver
+    from ratatouille.sim.collect import _label, collect, collection_driver
     from ratatouille.sim.expert import ExpertConfig
 
     sc = Scenario("block", PATHS[0], static=1, static_positions=[[4.0, 0.0]], seeds=[3, 4])
@@ -105,12 +105,20 @@ def test_the_mix_runs_its_expert_with_a_larger_margin_in_collect_workers(tmp_pat
     r_runs, _ = run_parallel(collection_driver("mix", roomy), [(sc, 3), (sc, 4)], workers=2)
     for f, r in zip(f_runs, r_runs):
         assert r.outcome == f.outcome == "goal" and r.min_clearance > f.min_clearance + 0.1
+    written = {f: f.stat().st_mtime_ns for f in (tmp_path / "shards").iterdir()}
     again = collect(MixConfig(), [sc], tmp_path / "r2.npz", expert=roomy, **kw)   # every shard on disk
     assert again["samples"] == stats["samples"]
+    assert {f: f.stat().st_mtime_ns for f in (tmp_path / "shards").iterdir()} == written   # reused, not rerun
     with pytest.raises(ValueError, match=r"collected with .*with expert\(margin0=0.2\)"):
-        collect("mix", [sc], tmp_path / "c.npz", **kw)
-    # The frozen expert, given explicitly, is the plain mix: its spec, not a new driver.
+        collect(MixConfig(), [sc], tmp_path / "c.npz", **kw)      # same thresholds, the frozen expert
+    # The frozen expert, given explicitly, is the plain mix: its spec, not a new driver. The labels
+    # of the datasets collected before the option are unchanged (their resumes still match).
     assert collection_driver("mix", ExpertConfig()) == "mix"
+    assert _label(collection_driver(MixConfig(60.0, 20.0, 1))) == "mix(take 60, release 20 for 1 steps)"
+    assert _label(collection_driver("expert", ExpertConfig(margin0=0.16))) == "expert(margin0=0.16)"
+    for bad in (dict(margin0=True), dict(margin_rate=float("nan")), dict(comfort=-1.0), dict(samples=0)):
+        with pytest.raises(ValueError, match="the expert's"):
+            collection_driver("mix", ExpertConfig(**bad))
     with pytest.raises(ValueError, match="two experts"):
         collection_driver(ExpertConfig(margin0=0.1), roomy)
 

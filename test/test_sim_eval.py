@@ -118,9 +118,19 @@ def test_collect_cli_expert_margin(small, tmp_path, capsys):
     assert main([*args, "--driver", "expert", "--expert-margin", "0.12"]) == 0
     stats = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert stats["expert_share"] == 1.0 and stats["samples"] == len(DemoDataset.load(out)) > 0
-    assert main([*args, "--driver", "mix", "--expert-margin", "0.12"]) == 0
+    # In the mix the margin reaches the expert: the shards record it, and the actions differ.
+    assert main([*args, "--driver", "mix"]) == 0
+    frozen_mix = DemoDataset.load(out).actions.clone()
+    capsys.readouterr()
+    assert main([*args, "--driver", "mix", "--expert-margin", "0.12", "--shards", str(tmp_path / "s")]) == 0
     stats = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert 0.0 < stats["expert_share"] <= 1.0 and stats["samples"] == len(DemoDataset.load(out)) > 0
+    records = [json.loads(f.read_text()) for f in sorted((tmp_path / "s").glob("shard_*.json"))]
+    assert records and all(r["collector"].endswith("with expert(margin0=0.12)") for r in records)
+    roomy_mix = DemoDataset.load(out).actions
+    assert roomy_mix.shape != frozen_mix.shape or not torch.equal(roomy_mix, frozen_mix)
+    assert main([*args, "--driver", "mix", "--expert-margin", "nan"]) == 2
+    assert "finite number of metres" in capsys.readouterr().err
     assert main([*args, "--driver", "expert", "--expert-margin", "-0.1"]) == 2
     assert "finite number of metres" in capsys.readouterr().err
 

@@ -184,6 +184,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     # The --init checkpoint and the sensor shares are checked before minutes of frame generation.
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
     sensor_shares(cfg.sensor_shares)
+    if cfg.sensor_shares and cfg.world != "realistic":
+        raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
     t_start = time.time()
     if cfg.world == "v1":
         renderer = make_renderer(cfg.width)

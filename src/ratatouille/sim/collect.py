@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import fields
+from dataclasses import fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -117,14 +117,40 @@ def collection_driver(driver: str | MixConfig | ExpertConfig, expert: ExpertConf
             raise ValueError(f"two experts given: driver {driver} and expert {expert}")
         expert, driver = driver, "expert"
     if expert is not None:
-        m = expert.margin0
-        if not (isinstance(m, (int, float)) and np.isfinite(m) and m >= 0):
-            raise ValueError(f"the expert's margin0 must be a finite number of metres >= 0, got {m!r}")
+        expert = checked_expert(expert)
     if driver == "expert":
         return ExpertDriver(expert) if expert is not None else driver
     if expert is None or not expert_changes(expert):
         return driver
     return MixDriver(expert, MixConfig() if driver == "mix" else driver)
+
+
+def checked_expert(config: ExpertConfig) -> ExpertConfig:
+    """``config`` with its sampling std as a tuple (a YAML list), or a ValueError naming the field.
+
+    Demonstrations come from these numbers, so a NaN, a negative weight or a count below one is
+    refused before any episode runs (the frozen expert's own fields pass).
+    """
+    bad = []
+    for f in fields(ExpertConfig):
+        v = getattr(config, f.name)
+        if isinstance(f.default, bool):
+            ok = isinstance(v, bool)
+        elif isinstance(f.default, int):
+            ok = isinstance(v, int) and not isinstance(v, bool) and v >= 1
+        elif isinstance(f.default, float):
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and bool(np.isfinite(v)) and v >= 0
+        else:   # the (v, omega) std
+            ok = (isinstance(v, (tuple, list)) and len(v) == len(f.default)
+                  and all(isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) and x > 0
+                          for x in v))
+        if not ok:
+            bad.append(f"{f.name}={v!r}")
+    if bad:
+        what = "margin0 must be a finite number of metres >= 0" if bad[0].startswith("margin0=") else \
+            "fields must be finite numbers >= 0 (counts >= 1, std two numbers > 0)"
+        raise ValueError(f"the expert's {what}, got {', '.join(bad)}")
+    return replace(config, std=tuple(config.std))
 
 
 def expert_changes(config: ExpertConfig) -> dict:
@@ -139,7 +165,8 @@ def _label(driver) -> str:
     (and its expert's changes)."""
     def changes(config):
         changed = expert_changes(config)
-        return f"({', '.join(f'{k}={v}' for k, v in changed.items())})" if changed else ""
+        return f"({', '.join(f'{k}={v:g}' if isinstance(v, float) else f'{k}={v}' for k, v in changed.items())})" \
+            if changed else ""
     if isinstance(driver, ExpertDriver):
         return "expert" + changes(driver.config)
     if isinstance(driver, MixDriver):
