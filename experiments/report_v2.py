@@ -143,7 +143,8 @@ def section() -> str:
     pairs = [(f"base_s{k}", f"ratatouille_s{k}") for k in range(3)]
     # The shipped recipe (Ratatouille at the paper's weight decay) against Base, each pair on one
     # dataset and seed: the goal's "Ratatouille ahead of Base" for the recipe that ships.
-    shipped_pairs = [("base_s0", "paper_wd_s0"), ("base_s1", "paper_wd_s1"), ("base_m16_s0", "paper_wd_m16_s0")]
+    shipped_pairs = [("base_s0", "paper_wd_s0"), ("base_s1", "paper_wd_s1"), ("base_m16_s0", "paper_wd_m16_s0"),
+                     ("base_mix_m16_s0", "paper_wd_mix_m16_s0")]
     parts = [
         "## At scale: 100k samples, `cpu_long` (study v2)\n",
         "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",

@@ -70,3 +70,5 @@ runs:
   # The two data fixes together: the mix's path-following data (ratatouille_mix_s0's SR) with the
   # roomier expert's clearance (paper_wd_m16_s0's normalised reward), on the shipped recipe.
   - {name: paper_wd_mix_m16_s0, preset: paper_weight_decay, data: mix100k_m16, seed: 0}
+  # Base on the shipped policy's data: the fair test of the shipped recipe.
+  - {name: base_mix_m16_s0,    preset: base,            data: mix100k_m16, seed: 0}
