@@ -163,8 +163,8 @@ def goal_table(results: dict) -> str:
     if not runs:
         return "pending"
     best = best_run(runs)
-    lines = [f"Shipped: `{best['run']['name']}` (`models/ratatouille_cpu.pt`, chosen by `experiments/ship.py`: "
-             "the highest normalised reward of the Ratatouille seeds).\n",
+    lines = [f"Shipped by the first study: `{best['run']['name']}` (now `models/ratatouille_cpu_v1.pt`, chosen by "
+             "`experiments/ship.py`: the highest normalised reward of the Ratatouille seeds).\n",
              "| metric | goal | shipped | margin | met |", "|---|---|---|---|---|"]
     for key, bound, op in GOALS:
         v = best["overall"][key]
@@ -323,7 +323,7 @@ def shield_section() -> str:
     if not chosen.exists():
         return "Pending: `python experiments/shield_eval.py` has not been run.\n"
     margin = json.loads(chosen.read_text())["margin"]
-    lines = ["The shipped policy with and without the safety shield (`docs/shield.md`) on the same episodes:",
+    lines = ["The first study's shipped policy with and without the safety shield (`docs/shield.md`) on the same episodes:",
              "B - A with a paired 95% bootstrap interval (2,000 resamples, seed 0). The margin is a clearance",
              f"between surfaces; {margin} m was chosen on `validation` only (highest SR, then lowest CPM), the",
              "default is the reward's too-close clearance. Goal (issue 13): CPM <= 0.005 and SR at least 0.05",
@@ -401,7 +401,7 @@ def main(argv: list[str] | None = None) -> int:
         seed_table(results, [("Base", "base", "large"), ("Ratatouille", "ratatouille", "large"),
                              ("Base", "base", "small"), ("Ratatouille", "ratatouille", "small")]), "",
         "### Seed by seed\n", seed_pair_table(results), "",
-        "## The shipped policy against the goals\n", goal_table(results), "",
+        "## The first study's shipped policy against the goals\n", goal_table(results), "",
         "## Every run\n", run_table(results, names), "",
         "## Checkpoint selection (exported best against final weights)\n",
         "Every run, Base included, exports the weights of its best closed-loop validation score;",
@@ -420,7 +420,7 @@ def main(argv: list[str] | None = None) -> int:
         "![horizon](figures/horizon.png)\n",
         "## Flip augmentation (trained without clockwise paths, evaluated on all)\n",
         group_table(results, ["ratatouille_s0", "no_flip_s0", "flip_nocw_s0", "no_flip_nocw_s0", "base_s0", "base_nocw_s0"]), "",
-        "## The safety shield (shipped policy, paired)\n", shield_section(),
+        "## The safety shield (the first study's shipped policy, `models/ratatouille_cpu_v1.pt`, paired)\n", shield_section(),
         "## Ratatouille among nine humans\n",
         "Circle (counter-clockwise), 3 static and 6 dynamic humans; the purple segments are the predicted",
         "3-step chunks every 2 s (`python experiments/report.py --trajectory`).",

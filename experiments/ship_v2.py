@@ -61,20 +61,24 @@ def collector(spec: dict) -> str:
         if what:
             expert = f"the expert with {what} changed from the frozen expert's planner"
     if spec["driver"] == "mix":
+        from ratatouille.sim.drivers import MixConfig
+
+        mix = MixConfig(**spec.get("mix", {}))
         return (f"the data-collection mix (the human-blind MPC drives and {expert} takes over "
-                f"near people; thresholds {spec.get('mix', 'default')}; docs/simulator.md)")
+                f"near people: when the humans' cost of the MPC's plan exceeds {mix.take_cost:g}, handing back "
+                f"after {mix.release_steps} step(s) below {mix.release_cost:g}; docs/simulator.md)")
     if expert != "the frozen expert":
         return f"{expert} (docs/simulator.md, \"An expert with more room\")"
     return "the frozen expert (docs/simulator.md)"
 
 
-def base_of(study: dict, results: dict, run: dict) -> str | None:
-    """Base at the same seed on the same data, else on the frozen expert's data (None: not run)."""
-    for r in study["runs"]:
-        if r["preset"] == "base" and r["seed"] == run["seed"] and r["data"] == run["data"] and r["name"] in results:
-            return r["name"]
-    name = f"base_s{run['seed']}"
-    return name if name in results else None
+def bases_of(study: dict, results: dict, run: dict) -> list[tuple[str, str]]:
+    """(name, data) of Base at the same seed on the same data; without one, every finished Base
+    at that seed on other data ([]: none run)."""
+    bases = [(r["name"], r["data"]) for r in study["runs"]
+             if r["preset"] == "base" and r["seed"] == run["seed"] and r["name"] in results]
+    same = [b for b in bases if b[1] == run["data"]]
+    return same[:1] or bases
 
 
 def main() -> int:
@@ -86,7 +90,10 @@ def main() -> int:
     best = max(runs, key=lambda r: r["train"]["best_score"])
     record = json.loads(RECORD.read_text()) if RECORD.exists() else {}
     if record.get("run") == best["run"]["name"]:
-        print(f"{best['run']['name']} is shipped already (validation {best['train']['best_score']:.3f})")
+        # the card is rewritten from the result files (new Base runs, wording), the model is not touched
+        write_card(study, results, runs, best, record.get("replaced_run"), record.get("replaced_validation_score"))
+        print(f"{best['run']['name']} is shipped already (validation {best['train']['best_score']:.3f}); "
+              f"rewrote {CARD.relative_to(ROOT)}")
         return 0
     incumbent = shipped_validation_score(study, record)
     if incumbent is not None and incumbent >= best["train"]["best_score"]:
@@ -109,15 +116,24 @@ def main() -> int:
     run, train = best["run"], best["train"]
     RECORD.write_text(json.dumps({"run": run["name"], "checkpoint": best["checkpoint"],
                                   "validation_score": train["best_score"], "best_step": train.get("best_step"),
-                                  "replaced_validation_score": incumbent},
+                                  "replaced_run": record.get("run"), "replaced_validation_score": incumbent},
                                  indent=1) + "\n")
+    write_card(study, results, runs, best, record.get("run"), incumbent)
+    print(f"shipped {run['name']} -> {MODEL.relative_to(ROOT)} (validation {train['best_score']:.3f})")
+    return 0
+
+
+def write_card(study: dict, results: dict, runs: list[dict], best: dict, replaced_run: str | None,
+               incumbent: float | None) -> None:
+    """models/ratatouille_cpu.md for the shipped run ``best``, every number from the result files."""
+    run, train = best["run"], best["train"]
     data = results[f"data_{run['data']}"]
     spec = study["datasets"][run["data"]]
     others = [f"{r['run']['name']} {r['train']['best_score']:.3f}" for r in runs if r is not best]
-    if incumbent is not None and not record.get("run"):   # a study run shipped before is listed above
+    if incumbent is not None and not replaced_run:   # a study run shipped before is listed above
         others.append(f"the policy shipped before it, now `models/ratatouille_cpu_v1.pt`, {incumbent:.3f}")
-    elif record.get("run"):
-        others = [o + (" (shipped before it)" if o.startswith(record["run"] + " ") else "") for o in others]
+    elif replaced_run:
+        others = [o + (" (shipped before it)" if o.startswith(replaced_run + " ") else "") for o in others]
     others = ", ".join(others) or "none yet"
     sets = study["evaluation"]["scenarios"]
     test_rows = ["| set | episodes | SR | CPM | NT (s) | normalised reward | outcomes |", "|---|---|---|---|---|---|---|"]
@@ -131,17 +147,26 @@ def main() -> int:
                          f"{fmt_interval(ci['normalized_reward'], '{:.3f}')} | {outcomes} |")
     from ratatouille.learn.presets import make_config
     cfg = make_config(run["preset"], run.get("schedule", study["schedule"]))
-    base = base_of(study, results, run)
-    base_data = next((r["data"] for r in study["runs"] if r["name"] == base), None)
+    bases = bases_of(study, results, run)
+    same_data = bool(bases) and bases[0][1] == run["data"]
+    if not bases:
+        base_text = "Base has not been run at this seed yet."
+    else:
+        base_text = ("`" + bases[0][0] + "`, on the same data:" if same_data else
+                     "Base on this run's data has not been run yet. Below is Base at the same seed on other "
+                     "data (" + ", ".join(f"`{b}` on `{d}`" for b, d in bases) + "): these pairs differ in the "
+                     "data as well as the recipe, so they are no evidence that the recipe beats Base.")
+        base_text += "\n\n" + "\n".join(paired_rows(results, [(b, run["name"]) for b, _ in bases], sets))
     missed = [g for g in GOALS if not _met(best, g)]
     CARD.write_text(f"""# Model card: `ratatouille_cpu.pt`
 
 The policy the main job and the policy node run: the full Ratatouille recipe (hybrid head with 3
 omega bins, H = 3, path embedding 16, AdamW, flip augmentation, weight perturbation with reset to
-best) trained by this project's trainer on simulated expert demonstrations. It is run
+best) trained by this project's trainer on simulated demonstrations (Data, below). It is run
 `{run['name']}` of the study at scale (`experiments/study_v2.yaml`), chosen on validation by
 `experiments/ship_v2.py`. `ratatouille info models/ratatouille_cpu.pt` prints its config and
-provenance. The previous policy is `models/ratatouille_cpu_v1.pt` (its own card).
+provenance. The first study's policy is `models/ratatouille_cpu_v1.pt` (its own card); the policy
+shipped before this one is named under Training.
 {"" if run["preset"] == "ratatouille" else f"Its preset, `{run['preset']}`, is the recipe with AdamW's weight decay at {cfg.weight_decay:g}, the paper's coefficient (the `ratatouille` preset on this schedule uses {make_config('ratatouille', run.get('schedule', study['schedule'])).weight_decay:g}; docs/training.md, Presets)."}
 
 ## Data
@@ -172,18 +197,13 @@ CPU machine, one thread, beside a second training run. Candidates it beat on val
 
 ## Against Base (same schedule and seed; paired, B - A)
 
-{"Base has not been run at this seed yet." if base is None else
- (f"`{base}`, on the same data:" if base_data == run['data'] else
-  f"`{base}`, on `{base_data}` (Base on this run's data has not been run yet):") + chr(10) + chr(10)
- + chr(10).join(paired_rows(results, [(base, run['name'])], sets))}
+{base_text}
 
 ## Limits
 
 Trained on simulated ORCA crowds with ground-truth human positions; not validated on the robot or
 on perceived humans. The normalised reward is against the frozen expert of docs/simulator.md.
 """)
-    print(f"shipped {run['name']} -> {MODEL.relative_to(ROOT)} (validation {train['best_score']:.3f})")
-    return 0
 
 
 def score_kept_model(study: dict) -> None:

@@ -8,9 +8,9 @@ number of successes give or take one episode, no collision where eval has none
 more than once, and mean progress (metres driven) within 25%.
 
 The episodes are ones whose eval outcome does not hang on a fine margin: the shipped policy
-reaches the goal on the seed run here, and on the other suite seeds of the scenario too (checked
-with `ratatouille eval` whenever a policy is shipped; for the policy shipped in stop 17, 4 of 4 on
-each circle and 3 of 4 on `straight_s1_d3`, whose seed 1101 collides). On a marginal episode (eval collides or runs out of time near the
+reaches the goal on the seed run here, and on most of the scenario's other suite seeds (checked
+with `ratatouille eval` whenever a policy is shipped; for the policy shipped in stop 17, on all
+four seeds of each circle and on 3 of 4 of `straight_s1_d3`, whose seed 1101 collides). On a marginal episode (eval collides or runs out of time near the
 goal) the stack's timing decides the outcome either way, and a loaded run once failed because the
 stack reached the goal on two episodes where eval had not. (The circles with people are marginal
 for the shipped policies so far, so the circles here are empty and the people are on the straight
