@@ -33,8 +33,11 @@ def test_with_nobody_around_the_shielded_policy_drives_exactly_as_the_policy():
 
 
 def test_the_shield_acts_among_people_and_reports_what_it_did():
+    # Eight episodes, not two: whether a policy comes near enough for the shield to act depends on
+    # the episode (the policy shipped in stop 17 passes seeds 3-6 untouched; on 1, 2, 7 and 8 the
+    # shield acts).
     crowd = [Scenario("crowd", {"type": "straight", "length": 6.0}, static=2, regular=3, aggressive=2,
-                      seeds=[3, 4], sim=SHORT)]
+                      seeds=list(range(1, 9)), sim=SHORT)]
     items = [(sc, s) for sc in crowd for s in sc.seeds]
     res, _ = run_episodes(PolicySpec(MODEL, shield=ShieldConfig()), items)
     total = sum(sum(r.shield.values()) for r in res)
