@@ -71,15 +71,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--dataset", default="mix100k", help="the study's mix dataset whose spec is piloted")
     ap.add_argument("--grid", nargs="+", metavar="TAKE,RELEASE,STEPS", help=f"settings (default {GRID})")
     args = ap.parse_args(argv)
-    from ratatouille.sim.collect import collection_driver
+    from ratatouille.sim.collect import collection_driver, expert_from_spec
     from ratatouille.sim.drivers import MixConfig
     from ratatouille.sim.evaluate import run_parallel
-    from ratatouille.sim.expert import ExpertConfig
 
     spec = yaml.safe_load(STUDY.read_text())["datasets"][args.dataset]
     if spec.get("driver") != "mix":
         ap.error(f"dataset {args.dataset} is not collected by the mix")
-    expert = ExpertConfig(**spec["expert"]) if spec.get("expert") else None
+    expert = expert_from_spec(spec["expert"]) if spec.get("expert") else None
     try:
         grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
     except ValueError:

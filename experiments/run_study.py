@@ -96,11 +96,11 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
             driver = MixConfig(**spec["mix"])
         expert = None
         if spec.get("expert"):     # the expert (alone or the mix's) with its own planner parameters
-            from ratatouille.sim.expert import ExpertConfig
+            from ratatouille.sim.collect import expert_from_spec
             try:
-                expert = ExpertConfig(**spec["expert"])
-            except TypeError as e:   # an unknown key
-                raise ValueError(f"dataset {name}: 'expert:' {spec['expert']} is not ExpertConfig's fields: {e}") from None
+                expert = expert_from_spec(spec["expert"])
+            except ValueError as e:
+                raise ValueError(f"dataset {name}: {e}") from None
         stats = collect(driver, load_scenarios(spec["scenarios"]), path, expert=expert, repeats=spec["repeats"],
                         seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
                         extra=extra, progress_bar=True,

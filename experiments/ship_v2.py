@@ -51,15 +51,13 @@ def candidates(study: dict, results: dict) -> list[dict]:
 
 def collector(spec: dict) -> str:
     """Who collected a dataset, in the card's words."""
-    expert = "the frozen expert"
+    what = ""
     if spec.get("expert"):
-        from ratatouille.sim.collect import checked_expert, expert_changes
-        from ratatouille.sim.expert import ExpertConfig
+        from ratatouille.sim.collect import expert_changes, expert_from_spec
 
-        changed = expert_changes(checked_expert(ExpertConfig(**spec["expert"])))
+        changed = expert_changes(expert_from_spec(spec["expert"]))
         what = ", ".join(f"`{k}` {v:g}" if isinstance(v, float) else f"`{k}` {v}" for k, v in changed.items())
-        if what:
-            expert = f"the expert with {what} changed from the frozen expert's planner"
+    expert = f"the expert with {what} changed from the frozen expert's planner" if what else "the frozen expert"
     if spec["driver"] == "mix":
         from ratatouille.sim.drivers import MixConfig
 
@@ -67,7 +65,7 @@ def collector(spec: dict) -> str:
         return (f"the data-collection mix (the human-blind MPC drives and {expert} takes over "
                 f"near people: when the humans' cost of the MPC's plan exceeds {mix.take_cost:g}, handing back "
                 f"after {mix.release_steps} step(s) below {mix.release_cost:g}; docs/simulator.md)")
-    if expert != "the frozen expert":
+    if what:
         return f"{expert} (docs/simulator.md, \"An expert with more room\")"
     return "the frozen expert (docs/simulator.md)"
 

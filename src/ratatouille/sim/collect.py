@@ -125,6 +125,16 @@ def collection_driver(driver: str | MixConfig | ExpertConfig, expert: ExpertConf
     return MixDriver(expert, MixConfig() if driver == "mix" else driver)
 
 
+def expert_from_spec(mapping: dict) -> ExpertConfig:
+    """The checked :class:`ExpertConfig` of a study dataset's ``expert:`` mapping (an unknown key
+    is a ValueError naming the fields, not Python's TypeError)."""
+    names = {f.name for f in fields(ExpertConfig)}
+    unknown = sorted(set(mapping) - names)
+    if unknown:
+        raise ValueError(f"'expert:' keys {unknown} are not ExpertConfig's fields ({', '.join(sorted(names))})")
+    return checked_expert(ExpertConfig(**mapping))
+
+
 def checked_expert(config: ExpertConfig) -> ExpertConfig:
     """``config`` with its sampling std as a tuple (a YAML list), or a ValueError naming the field.
 
