@@ -71,6 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--dataset", default="mix100k", help="the study's mix dataset whose spec is piloted")
     ap.add_argument("--grid", nargs="+", metavar="TAKE,RELEASE,STEPS", help=f"settings (default {GRID})")
     args = ap.parse_args(argv)
+    if args.every < 1 or args.workers < 1 or not 0.0 <= args.target <= 1.0:
+        ap.error("--every and --workers must be >= 1 and --target a share in [0, 1]")
     from ratatouille.sim.collect import collection_driver, expert_from_spec
     from ratatouille.sim.drivers import MixConfig
     from ratatouille.sim.evaluate import run_parallel
