@@ -42,16 +42,13 @@ TARGET = 0.27
 GRID = [(1.5, 0.5, 4), (24.0, 8.0, 1), (32.0, 10.0, 1), (40.0, 13.0, 1), (48.0, 16.0, 1), (60.0, 20.0, 1)]
 
 
-def pilot_items(spec: dict, every: int) -> list:
-    """Every ``every``-th (scenario, seed) of a dataset spec, in collection order."""
+def pilot_items(args: dict, every: int) -> list:
+    """Every ``every``-th (scenario, seed) of a dataset's collection (``run_study.collection_args``),
+    in collection order."""
     from ratatouille.sim.collect import collection_items
-    from ratatouille.sim.generator import generate
-    from ratatouille.sim.scenarios import load_scenarios
 
-    extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0)) \
-        if spec.get("generated_train") else []
-    items, _ = collection_items(load_scenarios(spec["scenarios"]), spec["repeats"], spec["seed"],
-                                no_cw=spec.get("no_cw", False), extra=extra)
+    items, _ = collection_items(args["scenarios"], args["repeats"], args["seed"], no_cw=args["no_cw"],
+                                extra=args["extra"])
     return items[::every]
 
 
@@ -73,23 +70,29 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.every < 1 or args.workers < 1 or not 0.0 <= args.target <= 1.0:
         ap.error("--every and --workers must be >= 1 and --target a share in [0, 1]")
-    from ratatouille.sim.collect import collection_driver, expert_from_spec
+    from run_study import collection_args
+    from ratatouille.sim.collect import collection_driver
     from ratatouille.sim.drivers import MixConfig
     from ratatouille.sim.evaluate import run_parallel
 
-    spec = yaml.safe_load(STUDY.read_text())["datasets"][args.dataset]
+    datasets = yaml.safe_load(STUDY.read_text())["datasets"]
+    if args.dataset not in datasets:
+        ap.error(f"--dataset {args.dataset!r} is not one of the study's ({', '.join(datasets)})")
+    spec = datasets[args.dataset]
     if spec.get("driver") != "mix":
         ap.error(f"dataset {args.dataset} is not collected by the mix")
-    expert = expert_from_spec(spec["expert"]) if spec.get("expert") else None
+    # Every setting is checked before the first pilot (minutes each), so a bad one loses nothing.
     try:
         grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
-    except ValueError:
-        ap.error(f"--grid takes TAKE,RELEASE,STEPS settings, got {args.grid}")
+        configs = [MixConfig(take_cost=t, release_cost=r, release_steps=n) for t, r, n in grid]
+        collection = collection_args(spec)      # its expert checked too (and its scenes generated)
+    except ValueError as e:
+        ap.error(f"dataset {args.dataset}, --grid {args.grid or GRID}: {e}")
     out = OUT if args.dataset == "mix100k" else OUT.with_name(f"mix_share_{args.dataset}.json")
-    items = pilot_items(spec, args.every)
+    items, expert = pilot_items(collection, args.every), collection["expert"]
     rows = []
-    for take, release, steps in grid:
-        cfg = MixConfig(take_cost=take, release_cost=release, release_steps=steps)
+    for cfg in configs:
+        take, release, steps = cfg.take_cost, cfg.release_cost, cfg.release_steps
         t0 = time.perf_counter()
         results, _ = run_parallel(collection_driver(cfg, expert), items, args.workers)
         share, kept, kept_steps = kept_share(results)

@@ -67,10 +67,29 @@ def dataset_path(name: str) -> Path:
     return WORK / "data" / f"{name}.npz"
 
 
+def collection_args(spec: dict) -> dict:
+    """:func:`ratatouille.sim.collect.collect`'s driver, expert and episodes for a collected
+    dataset's spec (the one reader of it: the study collects with these, experiments/mix_share.py
+    pilots them). ``mix:`` gives the mix its own thresholds, ``expert:`` the expert (alone or the
+    mix's) its own planner parameters; both are checked (a ValueError)."""
+    from ratatouille.sim.collect import expert_from_spec, mix_from_spec
+    from ratatouille.sim.scenarios import load_scenarios
+
+    extra = []
+    if spec.get("generated_train"):
+        from ratatouille.sim.generator import generate
+        extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0))
+    driver = spec["driver"]
+    if driver == "mix" and spec.get("mix"):
+        driver = mix_from_spec(spec["mix"])
+    return {"driver": driver, "expert": expert_from_spec(spec["expert"]) if spec.get("expert") else None,
+            "scenarios": load_scenarios(spec["scenarios"]), "repeats": spec["repeats"], "seed": spec["seed"],
+            "no_cw": spec.get("no_cw", False), "extra": extra}
+
+
 def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
     """Collect dataset ``name`` unless it is on disk; its statistics go to results/data_<name>.json."""
     from ratatouille.sim.collect import collect
-    from ratatouille.sim.scenarios import load_scenarios
 
     path = dataset_path(name)
     if path.exists():
@@ -86,25 +105,12 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
     if "subset_of" in spec:
         stats = subset_dataset(dataset_path(spec["subset_of"]), path, spec["samples"], spec["seed"])
     else:
-        extra = []
-        if spec.get("generated_train"):
-            from ratatouille.sim.generator import generate
-            extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0))
-        driver = spec["driver"]
-        if driver == "mix" and spec.get("mix"):           # the mix with its own thresholds
-            from ratatouille.sim.drivers import MixConfig
-            driver = MixConfig(**spec["mix"])
-        expert = None
-        if spec.get("expert"):     # the expert (alone or the mix's) with its own planner parameters
-            from ratatouille.sim.collect import expert_from_spec
-            try:
-                expert = expert_from_spec(spec["expert"])
-            except ValueError as e:
-                raise ValueError(f"dataset {name}: {e}") from None
-        stats = collect(driver, load_scenarios(spec["scenarios"]), path, expert=expert, repeats=spec["repeats"],
-                        seed=spec["seed"], no_cw=spec.get("no_cw", False), workers=workers, success_only=True,
-                        extra=extra, progress_bar=True,
-                        shard_dir=WORK / "data" / f"{name}_shards" if extra else None)
+        try:
+            args = collection_args(spec)
+        except ValueError as e:
+            raise ValueError(f"dataset {name}: {e}") from None
+        stats = collect(out=path, workers=workers, success_only=True, progress_bar=True,
+                        shard_dir=WORK / "data" / f"{name}_shards" if args["extra"] else None, **args)
     stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)))
     write_result(RESULTS / f"data_{name}.json", stats, commit, f"study: dataset {name}")
     print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "

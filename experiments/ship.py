@@ -6,6 +6,10 @@ primary simulation metric). The card is written from the run's result file, so
 every number in it comes from experiments/results/.
 
     python experiments/ship.py
+
+Since the study at scale, ``models/ratatouille_cpu.pt`` is ``experiments/ship_v2.py``'s (it records
+the run in ``models/ratatouille_cpu.json``) and the first study's policy is kept as
+``models/ratatouille_cpu_v1.pt``; this script then refuses rather than overwrite the shipped policy.
 """
 
 from __future__ import annotations
@@ -41,6 +45,13 @@ def best_run(runs: list[dict]) -> dict:
 
 
 def main() -> int:
+    record = ROOT / "models" / "ratatouille_cpu.json"
+    if record.exists():
+        shipped = json.loads(record.read_text()).get("run", "?")
+        print(f"error: {MODEL.relative_to(ROOT)} is the study at scale's {shipped} ({record.relative_to(ROOT)}); "
+              "experiments/ship_v2.py ships it. The first study's policy is models/ratatouille_cpu_v1.pt",
+              file=sys.stderr)
+        return 2
     study = load_study()
     runs = ratatouille_runs([json.loads(p.read_text()) for p in sorted(RESULTS.glob("*.json"))])
     if not runs:

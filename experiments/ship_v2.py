@@ -6,9 +6,10 @@ validation episodes its exported weights achieved; and only if that beats the po
 now, scored on the same 108 episodes. Otherwise the shipped policy stays and the card says why
 (a product must not get worse because a study ran). The card (models/ratatouille_cpu.md) is
 written from the run's result file, so every number in it comes from experiments/results/v2/;
-``models/ratatouille_cpu.json`` records which run was shipped (the report reads it). The
-previously shipped checkpoint is kept as ``models/ratatouille_cpu_v1.pt`` (older documents'
-figures refer to it).
+``models/ratatouille_cpu.json`` records which run was shipped and which it replaced (the report
+reads it). The first study's policy, shipped before any of these, is kept as
+``models/ratatouille_cpu_v1.pt`` (older documents' figures refer to it); a study-v2 policy that
+is replaced is named on the new card, and its checkpoint stays in its run directory.
 
     python experiments/ship_v2.py
 """
@@ -51,17 +52,14 @@ def candidates(study: dict, results: dict) -> list[dict]:
 
 def collector(spec: dict) -> str:
     """Who collected a dataset, in the card's words."""
+    from ratatouille.sim.collect import expert_change_text, expert_from_spec, mix_from_spec
+
     what = ""
     if spec.get("expert"):
-        from ratatouille.sim.collect import expert_changes, expert_from_spec
-
-        changed = expert_changes(expert_from_spec(spec["expert"]))
-        what = ", ".join(f"`{k}` {v:g}" if isinstance(v, float) else f"`{k}` {v}" for k, v in changed.items())
+        what = ", ".join(f"`{k}` {t}" for k, t in expert_change_text(expert_from_spec(spec["expert"])).items())
     expert = f"the expert with {what} changed from the frozen expert's planner" if what else "the frozen expert"
     if spec["driver"] == "mix":
-        from ratatouille.sim.drivers import MixConfig
-
-        mix = MixConfig(**spec.get("mix", {}))
+        mix = mix_from_spec(spec.get("mix") or {})
         return (f"the data-collection mix (the human-blind MPC drives and {expert} takes over "
                 f"near people: when the humans' cost of the MPC's plan exceeds {mix.take_cost:g}, handing back "
                 f"after {mix.release_steps} step(s) below {mix.release_cost:g}; docs/simulator.md)")
@@ -73,8 +71,10 @@ def collector(spec: dict) -> str:
 def bases_of(study: dict, results: dict, run: dict) -> list[tuple[str, str]]:
     """(name, data) of Base at the same seed on the same data; without one, every finished Base
     at that seed on other data ([]: none run)."""
+    schedule = run.get("schedule", study["schedule"])
     bases = [(r["name"], r["data"]) for r in study["runs"]
-             if r["preset"] == "base" and r["seed"] == run["seed"] and r["name"] in results]
+             if r["preset"] == "base" and r["seed"] == run["seed"] and r["name"] in results
+             and r.get("schedule", study["schedule"]) == schedule]
     same = [b for b in bases if b[1] == run["data"]]
     return same[:1] or bases
 
@@ -97,8 +97,9 @@ def main() -> int:
     if incumbent is not None and incumbent >= best["train"]["best_score"]:
         print(f"kept {MODEL.relative_to(ROOT)}: its validation score {incumbent:.3f} is not beaten by "
               f"{best['run']['name']} ({best['train']['best_score']:.3f})")
-        RECORD.write_text(json.dumps({"run": record.get("run"), "kept": str(MODEL.relative_to(ROOT)),
-                                      "validation_score": incumbent, "best_candidate": best["run"]["name"],
+        # The shipped run's own record (checkpoint, step, what it replaced) stays: its card cites it.
+        RECORD.write_text(json.dumps({**record, "kept": str(MODEL.relative_to(ROOT)), "validation_score": incumbent,
+                                      "best_candidate": best["run"]["name"],
                                       "best_candidate_validation_score": best["train"]["best_score"]},
                                      indent=1) + "\n")
         score_kept_model(study)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import torch
 
 from ratatouille.perception.clutter import SETTINGS, realistic_scene
 from ratatouille.perception.ouster import Projection, range_image_to_metres, synthetic_os0_128
@@ -106,7 +107,7 @@ def test_sensor_shares_reweight_the_realistic_sensors(tmp_path):
     np.testing.assert_allclose(sensor_shares("3,1,1,1,1").sum(), 1.0)
     a = make_realistic_frames(3, 3, sim_share=0.0)
     assert [f.range.shape[1] for f in a] == [512, 1024, 2048]    # set 3's sensors before the option
-    b = make_realistic_frames(3, 3, sim_share=0.0, shares="0.6,0.1,0.1,0.1,0.1")
+    b = make_realistic_frames(3, 3, sim_share=0.0, shares="6,1,1,1,1")     # the table's, unnormalised
     for fa, fb in zip(a, b):
         np.testing.assert_array_equal(fa.range, fb.range)
     only_2048 = make_realistic_frames(3, 3, sim_share=0.0, shares="0,0,0,1,1")
@@ -118,7 +119,10 @@ def test_sensor_shares_reweight_the_realistic_sensors(tmp_path):
     from ratatouille.perception.train_config import DetectorTrainConfig
     from ratatouille.perception.train_detector import train_detector
 
+    threads = torch.get_num_threads()
     with pytest.raises(ValueError, match="sensor shares"):
-        train_detector(DetectorTrainConfig(world="realistic", sensor_shares="1,2"), tmp_path / "a")
+        train_detector(DetectorTrainConfig(world="realistic", sensor_shares="1,2", threads=threads + 1), tmp_path / "a")
     with pytest.raises(ValueError, match="realistic world's sensors"):
-        train_detector(DetectorTrainConfig(world="v1", sensor_shares="1,1,1,1,1"), tmp_path / "b")
+        train_detector(DetectorTrainConfig(world="v1", sensor_shares="1,1,1,1,1", threads=threads + 1), tmp_path / "b")
+    # nothing was started: no run directory, and the test process keeps its torch threads
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists() and torch.get_num_threads() == threads

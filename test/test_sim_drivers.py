@@ -2,6 +2,7 @@
 and a policy's chunks executed as the policy node executes them (ChunkExecutor, clipping)."""
 
 import pickle
+from dataclasses import replace
 from types import SimpleNamespace
 
 import numpy as np
@@ -121,6 +122,44 @@ def test_the_mix_runs_its_expert_with_a_larger_margin_in_collect_workers(tmp_pat
             collection_driver("mix", ExpertConfig(**bad))
     with pytest.raises(ValueError, match="two experts"):
         collection_driver(ExpertConfig(margin0=0.1), roomy)
+
+
+def test_a_resume_tells_experts_apart_that_the_label_rounds_together(tmp_path):
+    """A shard's record holds the expert's changed fields exactly: a resume with margin0 0.1600001
+    (labelled "margin0=0.16", as 0.16 is) is refused, one with the YAML integer 1 for 1.0 is not."""
+    from ratatouille.sim.collect import _label, collect, collection_driver
+    from ratatouille.sim.expert import ExpertConfig
+
+    sc = Scenario("block", PATHS[0], static=1, static_positions=[[4.0, 0.0]], seeds=[3])
+    kw = dict(repeats=1, fresh=False, workers=1, shard_dir=tmp_path / "shards", shard_episodes=1)
+    near = ExpertConfig(margin0=0.1600001)
+    assert _label(collection_driver("expert", near)) == _label(collection_driver("expert", ExpertConfig(margin0=0.16)))
+    first = collect("expert", [sc], tmp_path / "a.npz", expert=ExpertConfig(margin0=0.16, comfort=1.0), **kw)
+    with pytest.raises(ValueError, match="collected with"):
+        collect("expert", [sc], tmp_path / "b.npz", expert=replace(near, comfort=1.0), **kw)
+    again = collect("expert", [sc], tmp_path / "c.npz", expert=ExpertConfig(margin0=0.16, comfort=1), **kw)
+    assert again["samples"] == first["samples"] > 0
+
+
+def test_a_study_expert_mapping_is_checked_field_by_field():
+    """``expert_from_spec`` (a study dataset's ``expert:``) and ``checked_expert`` refuse with a
+    ValueError naming each bad field: unknown keys, a non-mapping, and values the planner would
+    run with but misuse (a floor above the top speed, a discount above 1, more elites than samples,
+    more knots than steps); a YAML list is the std's tuple."""
+    from ratatouille.sim.collect import expert_from_spec
+    from ratatouille.sim.expert import ExpertConfig
+
+    assert expert_from_spec({"margin0": 0.16, "std": [0.3, 0.5]}) == ExpertConfig(margin0=0.16, std=(0.3, 0.5))
+    for spec, match in (({"margin": 0.16}, r"\['margin'\] are not ExpertConfig's fields"),
+                        (0.16, "must be a mapping"), (["margin0"], "must be a mapping"),
+                        ({"v_min": 5.0}, r"v_min=5.0 \(below the robot's top speed 1 m/s\)"),
+                        ({"gamma": 7.0}, r"gamma=7.0 \(a discount in \(0, 1\]\)"),
+                        ({"elites": 500}, r"elites=500 \(at most samples=128\)"),
+                        ({"knots": 20}, r"knots=20 \(at most horizon=16\)"),
+                        ({"margin0": -1, "comfort": float("nan")},
+                         r"margin0=-1 \(a finite number of metres >= 0\); comfort=nan \(a finite number >= 0\)")):
+        with pytest.raises(ValueError, match=match):
+            expert_from_spec(spec)
 
 
 @pytest.mark.slow

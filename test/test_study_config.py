@@ -39,8 +39,58 @@ def test_every_run_of_the_study_has_a_training_config_and_a_dataset(name):
         if "subset_of" in spec:
             assert spec["subset_of"] in study["datasets"] and spec["samples"] > 0
         else:
-            assert spec["driver"] in ("expert", "mix")
-            MixConfig(**spec.get("mix", {}))          # the mix's thresholds, when it has its own
+            # as the study reads it (its generator scenes cut to two: their count changes no check)
+            args = run_study.collection_args({**spec, "generated_train": min(spec.get("generated_train", 0), 2)})
+            assert args["driver"] in ("expert", "mix") or isinstance(args["driver"], MixConfig)
+            assert isinstance(args["driver"], MixConfig) == bool(spec["driver"] == "mix" and spec.get("mix"))
+            assert (args["expert"] is None) == (not spec.get("expert")) and args["scenarios"]
+
+
+@pytest.mark.parametrize("mix, match", [({"take": 60}, r"\['take'\] are not MixConfig's fields"),
+                                        ({"take_cost": "60"}, "finite numbers"),
+                                        ({"release_steps": 1.5}, "release_steps a whole number"),
+                                        ({"take_cost": float("nan")}, "finite numbers"),
+                                        ({"take_cost": 10.0, "release_cost": 20.0}, "take_cost >= release_cost"),
+                                        ([60, 20, 1], "must be a mapping")])
+def test_a_dataset_mix_mapping_is_refused_with_what_is_wrong(mix, match):
+    spec = {"driver": "mix", "mix": mix, "scenarios": "suite27", "repeats": 1, "seed": 0}
+    with pytest.raises(ValueError, match=match):
+        run_study.collection_args(spec)
+
+
+def test_mix_share_refuses_bad_settings_before_any_pilot(capsys):
+    """An unknown dataset, a non-mix dataset and a bad --grid entry (even after a good one) stop
+    mix_share.py with a usage error before minutes of piloting, never with a traceback."""
+    import mix_share
+
+    for argv, match in ((["--dataset", "nope"], "is not one of the study's"),
+                        (["--dataset", "expert100k"], "is not collected by the mix"),
+                        (["--dataset", "mix100k_m16", "--grid", "60,20,1", "20,60,1"], "take_cost >= release_cost"),
+                        (["--dataset", "mix100k_m16", "--grid", "60,20"], "not enough values"),
+                        (["--every", "0"], "--every and --workers must be >= 1")):
+        with pytest.raises(SystemExit) as exit_:
+            mix_share.main(argv)
+        assert exit_.value.code == 2 and match in capsys.readouterr().err
+
+
+def test_the_shipping_card_pairs_base_on_seed_data_and_schedule():
+    """ship_v2's Base for a recipe run: the same seed, data and schedule; without Base on that data,
+    every Base at the seed and schedule. Its collector line names the mix's own expert."""
+    import ship_v2
+
+    study = {"schedule": "cpu_long", "runs": [
+        {"name": "r", "preset": "paper_weight_decay", "data": "d", "seed": 0},
+        {"name": "b_other", "preset": "base", "data": "e", "seed": 0},
+        {"name": "b_long", "preset": "base", "data": "d", "seed": 0, "schedule": "cpu"},
+        {"name": "b", "preset": "base", "data": "d", "seed": 0},
+        {"name": "b1", "preset": "base", "data": "d", "seed": 1}]}
+    done = {n: {} for n in ("r", "b_other", "b_long", "b", "b1")}
+    assert ship_v2.bases_of(study, done, study["runs"][0]) == [("b", "d")]
+    del done["b"]
+    assert ship_v2.bases_of(study, done, study["runs"][0]) == [("b_other", "e")]
+    line = ship_v2.collector({"driver": "mix", "expert": {"margin0": 0.16},
+                              "mix": {"take_cost": 65.0, "release_cost": 22.0, "release_steps": 1}})
+    assert "`margin0` 0.16 changed" in line and "exceeds 65, handing back after 1 step(s) below 22" in line
 
 
 def test_a_study_with_a_run_on_an_unknown_dataset_is_refused(tmp_path):

@@ -176,16 +176,17 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     """Train, evaluate and write ``out/detector.pth``, ``train.csv``, ``eval.json``, ``curves.png``."""
     from tqdm import tqdm
 
+    # The sensor shares and the --init checkpoint are checked before minutes of frame generation,
+    # and before the run directory or the process's torch threads are touched.
+    sensor_shares(cfg.sensor_shares)
+    if cfg.sensor_shares and cfg.world != "realistic":
+        raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
+    init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
-    # The --init checkpoint and the sensor shares are checked before minutes of frame generation.
-    init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
-    sensor_shares(cfg.sensor_shares)
-    if cfg.sensor_shares and cfg.world != "realistic":
-        raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
     t_start = time.time()
     if cfg.world == "v1":
         renderer = make_renderer(cfg.width)

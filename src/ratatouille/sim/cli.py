@@ -218,7 +218,12 @@ def cmd_collect(args: argparse.Namespace) -> int:
         from .generator import generate
         extra = generate("train", args.generated_train, first=args.generated_first)
     scenarios = load_scenarios(args.scenarios) if args.repeats > 0 else []
-    driver, expert = args.driver, None
+    if args.expert_margin is not None and args.driver is None:
+        # The default driver is the mix, whose thresholds were tuned for the frozen expert: a
+        # margin alone must not quietly collect a mix (before, it meant the expert alone).
+        raise ValueError("--expert-margin needs --driver expert (the expert alone) or --driver mix (the expert "
+                         "inside the mix)")
+    driver, expert = args.driver or "mix", None
     if driver == "mix":
         from .drivers import MixConfig
         driver = MixConfig(args.take_cost, args.release_cost, args.release_steps)
@@ -279,7 +284,9 @@ def add_subcommands(sub) -> None:
     p.set_defaults(func=cmd_compare)
 
     p = sub.add_parser("collect", help="simulated demonstrations into a dataset file")
-    p.add_argument("--driver", choices=("expert", "mix"), default="mix")
+    p.add_argument("--driver", choices=("expert", "mix"),
+                   help="who drives: the expert alone, or the MPC with the expert taking over (default: mix; "
+                        "say it with --expert-margin)")
     from .drivers import MixConfig
     mix = MixConfig()
     p.add_argument("--take-cost", type=float, default=mix.take_cost,
@@ -290,7 +297,7 @@ def add_subcommands(sub) -> None:
     p.add_argument("--release-steps", type=int, default=mix.release_steps, help="mix: ... for this many steps")
     p.add_argument("--expert-margin", type=float, metavar="M",
                    help="the expert (alone, or the mix's) plans with this clearance margin at the first step, m "
-                        "(ExpertConfig.margin0; default: the frozen expert's). Demonstrations with more room than the reward's "
+                        "(ExpertConfig.margin0; default: the frozen expert's); needs an explicit --driver. Demonstrations with more room than the reward's "
                         "too-close distance (docs/simulator.md, \"An expert with more room\")")
     p.add_argument("--scenarios", default="suite27", help="scenario types (their seeds are replaced)")
     p.add_argument("--repeats", type=int, default=4, help="episodes per scenario (0: none of --scenarios)")

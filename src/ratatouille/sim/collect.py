@@ -19,6 +19,7 @@ import numpy as np
 from ratatouille.core.sources import SOURCE_EXPERT
 from ratatouille.learn.dataset import DatasetWriter, merge_datasets
 from ratatouille.core.state import StateConfig
+from .config import SimConfig
 from .drivers import ExpertDriver, MixConfig, MixDriver
 from .expert import ExpertConfig
 from .evaluate import _episode_key, run_parallel
@@ -113,7 +114,8 @@ def collection_driver(driver: str | MixConfig | ExpertConfig, expert: ExpertConf
     if not isinstance(driver, (MixConfig, ExpertConfig)) and driver not in ("expert", "mix"):
         raise ValueError(f"collect needs driver 'expert', 'mix', a MixConfig or an ExpertConfig, got {driver!r}")
     if isinstance(driver, ExpertConfig):
-        if expert is not None and expert != driver:
+        driver = checked_expert(driver)
+        if expert is not None and checked_expert(expert) != driver:
             raise ValueError(f"two experts given: driver {driver} and expert {expert}")
         expert, driver = driver, "expert"
     if expert is not None:
@@ -128,11 +130,30 @@ def collection_driver(driver: str | MixConfig | ExpertConfig, expert: ExpertConf
 def expert_from_spec(mapping: dict) -> ExpertConfig:
     """The checked :class:`ExpertConfig` of a study dataset's ``expert:`` mapping (an unknown key
     is a ValueError naming the fields, not Python's TypeError)."""
+    if not isinstance(mapping, dict):
+        raise ValueError(f"'expert:' must be a mapping of ExpertConfig fields, got {mapping!r}")
     names = {f.name for f in fields(ExpertConfig)}
     unknown = sorted(set(mapping) - names)
     if unknown:
         raise ValueError(f"'expert:' keys {unknown} are not ExpertConfig's fields ({', '.join(sorted(names))})")
     return checked_expert(ExpertConfig(**mapping))
+
+
+def mix_from_spec(mapping: dict) -> MixConfig:
+    """The :class:`MixConfig` of a study dataset's ``mix:`` mapping, or a ValueError naming what is
+    wrong (an unknown key, a value that is not a finite number, thresholds MixConfig refuses)."""
+    if not isinstance(mapping, dict):
+        raise ValueError(f"'mix:' must be a mapping of MixConfig fields, got {mapping!r}")
+    names = {f.name for f in fields(MixConfig)}
+    unknown = sorted(set(mapping) - names)
+    if unknown:
+        raise ValueError(f"'mix:' keys {unknown} are not MixConfig's fields ({', '.join(sorted(names))})")
+    bad = [f"{k}={v!r}" for k, v in mapping.items()
+           if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v)
+           or (k == "release_steps" and not isinstance(v, int))]
+    if bad:
+        raise ValueError(f"'mix:' takes finite numbers (release_steps a whole number), got {', '.join(bad)}")
+    return MixConfig(**mapping)
 
 
 def checked_expert(config: ExpertConfig) -> ExpertConfig:
@@ -141,25 +162,41 @@ def checked_expert(config: ExpertConfig) -> ExpertConfig:
     Demonstrations come from these numbers, so a NaN, a negative weight or a count below one is
     refused before any episode runs (the frozen expert's own fields pass).
     """
+    rules = {"bool": "true or false", "count": "a whole number >= 1", "number": "a finite number >= 0",
+             "std": "two finite numbers > 0"}
+
+    def kind(f):
+        return "bool" if isinstance(f.default, bool) else "count" if isinstance(f.default, int) else \
+            "number" if isinstance(f.default, float) else "std"
+
     bad = []
     for f in fields(ExpertConfig):
-        v = getattr(config, f.name)
-        if isinstance(f.default, bool):
+        v, k = getattr(config, f.name), kind(f)
+        if k == "bool":
             ok = isinstance(v, bool)
-        elif isinstance(f.default, int):
+        elif k == "count":
             ok = isinstance(v, int) and not isinstance(v, bool) and v >= 1
-        elif isinstance(f.default, float):
+        elif k == "number":
             ok = isinstance(v, (int, float)) and not isinstance(v, bool) and bool(np.isfinite(v)) and v >= 0
         else:   # the (v, omega) std
             ok = (isinstance(v, (tuple, list)) and len(v) == len(f.default)
                   and all(isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) and x > 0
                           for x in v))
         if not ok:
-            bad.append(f"{f.name}={v!r}")
+            bad.append(f"{f.name}={v!r} ({'a finite number of metres >= 0' if f.name == 'margin0' else rules[k]})")
+    if not bad:
+        # Values each fine alone that still break the planner without an error: a floor above the
+        # top speed (np.clip then drives flat out), a discount above 1, more elites than samples,
+        # more knots than steps.
+        v_max = SimConfig().v_max
+        bad += [f"{what} ({why})" for ok, what, why in (
+            (config.v_min < v_max, f"v_min={config.v_min!r}", f"below the robot's top speed {v_max:g} m/s"),
+            (0 < config.gamma <= 1, f"gamma={config.gamma!r}", "a discount in (0, 1]"),
+            (config.elites <= config.samples, f"elites={config.elites!r}", f"at most samples={config.samples}"),
+            (config.knots <= config.horizon, f"knots={config.knots!r}", f"at most horizon={config.horizon}"))
+            if not ok]
     if bad:
-        what = "margin0 must be a finite number of metres >= 0" if bad[0].startswith("margin0=") else \
-            "fields must be finite numbers >= 0 (counts >= 1, std two numbers > 0)"
-        raise ValueError(f"the expert's {what}, got {', '.join(bad)}")
+        raise ValueError(f"the expert's fields are out of range: {'; '.join(bad)}")
     return replace(config, std=tuple(config.std))
 
 
@@ -170,18 +207,48 @@ def expert_changes(config: ExpertConfig) -> dict:
             if getattr(config, f.name) != getattr(frozen, f.name)}
 
 
+def expert_change_text(config: ExpertConfig) -> dict[str, str]:
+    """:func:`expert_changes` as short text for people (floats ``:g``), for labels and cards."""
+    return {k: f"{v:g}" if isinstance(v, float) else f"{v}" for k, v in expert_changes(config).items()}
+
+
 def _label(driver) -> str:
     """What collected a shard, stable across runs: "expert", "expert(margin0=0.16)", the mix's config
     (and its expert's changes)."""
     def changes(config):
-        changed = expert_changes(config)
-        return f"({', '.join(f'{k}={v:g}' if isinstance(v, float) else f'{k}={v}' for k, v in changed.items())})" \
-            if changed else ""
+        changed = expert_change_text(config)
+        return f"({', '.join(f'{k}={t}' for k, t in changed.items())})" if changed else ""
     if isinstance(driver, ExpertDriver):
         return "expert" + changes(driver.config)
     if isinstance(driver, MixDriver):
         return f"{driver.mix} with expert{changes(driver.expert_config)}"
     return str(driver)
+
+
+def _exact(value):
+    """``value`` as JSON keeps it exactly: numbers as floats (YAML's ``1`` and ``1.0`` agree, and
+    0.1600001 stays apart from 0.16, which the label's ``:g`` rounds together), tuples as lists."""
+    if isinstance(value, bool) or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, (tuple, list)):
+        return [_exact(v) for v in value]
+    return str(value)
+
+
+def _collector_spec(driver) -> dict:
+    """What collected a shard, field by field and exactly (the label is for people; a resume
+    compares this)."""
+    if isinstance(driver, (ExpertDriver, MixDriver)):
+        config = driver.config if isinstance(driver, ExpertDriver) else driver.expert_config
+        expert = {k: _exact(v) for k, v in expert_changes(config).items()}
+    else:
+        expert = {}
+    mix = driver.mix if isinstance(driver, MixDriver) else \
+        MixConfig() if driver == "mix" else driver if isinstance(driver, MixConfig) else None
+    return {"mix": None if mix is None else {f.name: _exact(getattr(mix, f.name)) for f in fields(MixConfig)},
+            "expert_changes": expert}
 
 
 def _items_digest(items) -> str:
@@ -228,7 +295,8 @@ def _collect_shards(driver, items, shard_dir: Path, out: Path, shard_episodes, w
         # Each shard records what collected it and which episodes, so a resumed collection with
         # another driver, expert or episode list is refused instead of merged (shards written
         # before this record existed carry none and are taken as they are).
-        record = {"collector": _label(driver), "items": _items_digest([items[i] for i in ids]),
+        record = {"collector": _label(driver), "collector_spec": _collector_spec(driver),
+                  "items": _items_digest([items[i] for i in ids]),
                   "success_only": success_only, "max_horizon": max_horizon}
         if stats_file.exists():  # written after its data file: the shard is complete
             stats = json.loads(stats_file.read_text())
