@@ -62,6 +62,19 @@ def run_rows(study: dict, results: dict, sets: list[str]) -> list[str]:
     return rows
 
 
+def base_pairs(study: dict, preset: str) -> list[tuple[str, str]]:
+    """(Base, run) for every run of ``preset`` in the study that has a Base run on the same data,
+    seed and schedule, in the study's order (run or not: the table says which have run)."""
+    def key(r):
+        return r["data"], r["seed"], r.get("schedule", study["schedule"])
+
+    bases = {}
+    for r in study["runs"]:
+        if r["preset"] == "base":
+            bases.setdefault(key(r), r["name"])
+    return [(bases[key(r)], r["name"]) for r in study["runs"] if r["preset"] == preset and key(r) in bases]
+
+
 def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) -> list[str]:
     rows = ["| B - A | set | episodes | SR | CPM | NT (s) | normalised reward | norm. interval excludes 0 |",
             "|---|---|---|---|---|---|---|---|"]
@@ -140,11 +153,10 @@ def section() -> str:
         data_rows.append(f"| {name} | {what} | " + (f"{d['kept']}/{d['episodes']} | {d['samples']:,} | {d['expert_share']:.1%} |"
                                                     if d else "not collected yet | | |"))
     done = [r["name"] for r in study["runs"] if r["name"] in results]
-    pairs = [(f"base_s{k}", f"ratatouille_s{k}") for k in range(3)]
+    pairs = base_pairs(study, "ratatouille")
     # The shipped recipe (Ratatouille at the paper's weight decay) against Base, each pair on one
     # dataset and seed: the goal's "Ratatouille ahead of Base" for the recipe that ships.
-    shipped_pairs = [("base_s0", "paper_wd_s0"), ("base_s1", "paper_wd_s1"), ("base_m16_s0", "paper_wd_m16_s0"),
-                     ("base_mix_m16_s0", "paper_wd_mix_m16_s0")]
+    shipped_pairs = base_pairs(study, "paper_weight_decay")
     parts = [
         "## At scale: 100k samples, `cpu_long` (study v2)\n",
         "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",
