@@ -52,6 +52,9 @@ def test_ap50_on_held_out_frames(detector):
     res = evaluate_detections(frames, dets, max_range=10.0)
     assert res["people"] >= 40
     assert res["ap50"] >= 0.9, res
+    # the single recall figure (the goal's) is the people-weighted recall of the bins within 10 m
+    bins = [b for k, b in res["recall_by_range"].items() if float(k.split("-")[1].split()[0]) <= 10 and b["people"]]
+    assert res["recall"] == pytest.approx(sum(b["recall"] * b["people"] for b in bins) / sum(b["people"] for b in bins))
 
 
 def test_tracks_from_detections_follow_the_people(detector):

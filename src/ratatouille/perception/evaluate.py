@@ -50,6 +50,18 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
                     pos_range.append(float(np.hypot(*gt)))
     res = evaluate_detections(data, dets, max_range=10.0, recall_score=position_score)
     res["ap50_all_ranges"] = evaluate_detections(data, dets, max_range=1e9)["ap50"]
+    # Per sensor and width (a realistic set mixes OS0-128 and OS1-128 at 512-2,048 columns), to
+    # see where the misses are; a mount height is not told apart here.
+    sensors: dict[str, list[int]] = {}
+    for i, f in enumerate(data):
+        meta = f.meta if f.meta is not None else renderer.meta
+        sensors.setdefault(f"{meta.prod_line or 'OS-0-128'} {f.range.shape[1]}", []).append(i)
+    res["by_sensor"] = {}
+    for name, idx in sorted(sensors.items()):
+        sub = evaluate_detections([data[i] for i in idx], [dets[i] for i in idx], max_range=10.0,
+                                  recall_score=position_score)
+        res["by_sensor"][name] = {"frames": len(idx), "people": sub["people"], "ap50": sub["ap50"],
+                                  "recall": sub["recall"], "false_positives": sub["false_positives"]}
     e, r = np.asarray(pos_err), np.asarray(pos_range)
     near = r <= 8.0
     res["position_error_m"] = {"median_within_8m": float(np.median(e[near])) if near.any() else None,

@@ -87,6 +87,9 @@ def evaluate_detections(frames, detections, max_range: float = 10.0,
     for lo, hi in zip(range_bins[:-1], range_bins[1:]):
         m = (gr >= lo) & (gr < hi)
         recall[f"{lo}-{hi} m"] = {"recall": float(hr[m].mean()) if m.any() else None, "people": int(m.sum())}
+    near = gr <= max_range
     return {"ap50": average_precision(scores, outcomes, n_gt), "people": n_gt,
+            # the recall goal's figure: people within max_range found at recall_score
+            "recall": float(hr[near].mean()) if near.any() else None,
             "false_positives": int(np.sum((outcomes == 0) & (scores >= recall_score))),
             "recall_by_range": recall, "max_range": max_range, "recall_score": recall_score}
