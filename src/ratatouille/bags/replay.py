@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -34,7 +33,7 @@ from ratatouille.core import topics
 from ratatouille.core.geometry import relative_poses
 from ratatouille.core.messages import header_seconds, pose_of_odometry
 
-from .extract import BagError, _scan, bag_topics, decoded_messages, read_bag  # noqa: F401 - bag_topics: re-exported
+from .extract import BagError, _scan, bag_topics, read_bag  # noqa: F401 - bag_topics: re-exported
 from .names import Resolved, TopicNames, resolve
 
 #: Inputs of an override_mux + fake_jackal replay; the autonomous source is whichever of the
