@@ -85,9 +85,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         grid = [(float(t), float(r), int(n)) for t, r, n in (g.split(",") for g in args.grid)] if args.grid else GRID
         configs = [MixConfig(take_cost=t, release_cost=r, release_steps=n) for t, r, n in grid]
-        collection = collection_args(spec)      # its expert checked too (and its scenes generated)
     except ValueError as e:
-        ap.error(f"dataset {args.dataset}, --grid {args.grid or GRID}: {e}")
+        ap.error(f"--grid {args.grid or GRID}: {e}")
+    try:
+        collection = collection_args(spec)      # its expert: and mix: checked (and its scenes generated)
+    except ValueError as e:
+        ap.error(f"dataset {args.dataset}: {e}")
     out = OUT if args.dataset == "mix100k" else OUT.with_name(f"mix_share_{args.dataset}.json")
     items, expert = pilot_items(collection, args.every), collection["expert"]
     rows = []

@@ -430,8 +430,8 @@ def main(argv: list[str] | None = None) -> int:
         "```bash\n.venv/bin/python experiments/run_study.py --commit   # resumes; --list shows progress\n"
         ".venv/bin/python experiments/reward_terms.py              # the reward-term table\n"
         ".venv/bin/python experiments/final_weights.py             # the checkpoint-selection table\n"
-        ".venv/bin/python experiments/ship.py                      # its policy, then models/ratatouille_cpu.pt (now _v1:\n"
-        "                                                          # it refuses once ship_v2.py has shipped)\n"
+        ".venv/bin/python experiments/ship.py                      # the first study's policy (now models/ratatouille_cpu_v1.pt);\n"
+        "                                                          # it refuses to overwrite a policy ship_v2.py shipped\n"
         ".venv/bin/python experiments/shield_eval.py               # the safety shield's paired evaluations\n"
         ".venv/bin/python experiments/report.py --trajectory\n```\n",
     ]

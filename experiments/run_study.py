@@ -80,6 +80,8 @@ def collection_args(spec: dict) -> dict:
         from ratatouille.sim.generator import generate
         extra = generate("train", spec["generated_train"], first=spec.get("generated_first", 0))
     driver = spec["driver"]
+    if spec.get("mix") and driver != "mix":
+        raise ValueError(f"'mix:' thresholds are for driver: mix, this dataset's driver is {driver!r}")
     if driver == "mix" and spec.get("mix"):
         driver = mix_from_spec(spec["mix"])
     return {"driver": driver, "expert": expert_from_spec(spec["expert"]) if spec.get("expert") else None,

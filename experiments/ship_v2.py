@@ -69,8 +69,8 @@ def collector(spec: dict) -> str:
 
 
 def bases_of(study: dict, results: dict, run: dict) -> list[tuple[str, str]]:
-    """(name, data) of Base at the same seed on the same data; without one, every finished Base
-    at that seed on other data ([]: none run)."""
+    """(name, data) of Base at the same seed and schedule on the same data; without one, every
+    finished Base at that seed and schedule on other data ([]: none run)."""
     schedule = run.get("schedule", study["schedule"])
     bases = [(r["name"], r["data"]) for r in study["runs"]
              if r["preset"] == "base" and r["seed"] == run["seed"] and r["name"] in results

@@ -57,6 +57,19 @@ def test_ap50_on_held_out_frames(detector):
     assert res["recall"] == pytest.approx(sum(b["recall"] * b["people"] for b in bins) / sum(b["people"] for b in bins))
 
 
+def test_per_sensor_figures_add_up_to_the_overall_ones():
+    """``evaluate_checkpoint``'s per-sensor rows partition the frames: their people sum to the
+    overall count and their people-weighted recall is the overall recall."""
+    from ratatouille.perception.evaluate import evaluate_checkpoint
+
+    res = evaluate_checkpoint(str(MODEL), frames=8, seed=HELD_OUT_SEED, world="realistic", position_score=0.4)
+    rows = [r for r in res["by_sensor"].values() if r["people"]]
+    assert len(res["by_sensor"]) >= 2 and sum(r["frames"] for r in res["by_sensor"].values()) == 8
+    assert sum(r["people"] for r in rows) == res["people"] > 0
+    assert sum(r["recall"] * r["people"] for r in rows) / res["people"] == pytest.approx(res["recall"])
+    assert sum(r["false_positives"] for r in res["by_sensor"].values()) == res["false_positives"]
+
+
 def test_tracks_from_detections_follow_the_people(detector):
     """A held-out simulator episode at 10 Hz: the robot drives slowly along the path while people walk."""
     sc = next(s for s in load_scenarios("suite27") if s.name == "straight_s1_d6")

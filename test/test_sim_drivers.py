@@ -117,6 +117,8 @@ def test_the_mix_runs_its_expert_with_a_larger_margin_in_collect_workers(tmp_pat
     assert collection_driver("mix", ExpertConfig()) == "mix"
     assert _label(collection_driver(MixConfig(60.0, 20.0, 1))) == "mix(take 60, release 20 for 1 steps)"
     assert _label(collection_driver("expert", ExpertConfig(margin0=0.16))) == "expert(margin0=0.16)"
+    assert _label(collection_driver(MixConfig(65.0, 22.0, 1), ExpertConfig(margin0=0.16))) == \
+        "mix(take 65, release 22 for 1 steps) with expert(margin0=0.16)"             # mix100k_m16's
     for bad in (dict(margin0=True), dict(margin_rate=float("nan")), dict(comfort=-1.0), dict(samples=0)):
         with pytest.raises(ValueError, match="the expert's"):
             collection_driver("mix", ExpertConfig(**bad))
@@ -139,6 +141,15 @@ def test_a_resume_tells_experts_apart_that_the_label_rounds_together(tmp_path):
         collect("expert", [sc], tmp_path / "b.npz", expert=replace(near, comfort=1.0), **kw)
     again = collect("expert", [sc], tmp_path / "c.npz", expert=ExpertConfig(margin0=0.16, comfort=1), **kw)
     assert again["samples"] == first["samples"] > 0
+    # A shard written before the exact record (no collector_spec) is still resumed on its label.
+    import json
+    (stats_file,) = (tmp_path / "shards").glob("shard_*.json")
+    record = json.loads(stats_file.read_text())
+    del record["collector_spec"]
+    stats_file.write_text(json.dumps(record))
+    written = stats_file.stat().st_mtime_ns
+    old = collect("expert", [sc], tmp_path / "d.npz", expert=ExpertConfig(margin0=0.16, comfort=1.0), **kw)
+    assert old["samples"] == first["samples"] and stats_file.stat().st_mtime_ns == written
 
 
 def test_a_study_expert_mapping_is_checked_field_by_field():

@@ -133,7 +133,7 @@ def test_collect_cli_expert_margin(small, tmp_path, capsys):
     assert "finite number of metres" in capsys.readouterr().err
     assert main([*args, "--driver", "expert", "--expert-margin", "-0.1"]) == 2
     assert "finite number of metres" in capsys.readouterr().err
-    # Without --driver the margin is refused: the default (the mix) once meant the expert alone.
+    # Without --driver the margin is refused, not quietly put into the default driver (the mix).
     assert main([*args, "--expert-margin", "0.12"]) == 2
     assert "--expert-margin needs --driver" in capsys.readouterr().err
 

@@ -58,6 +58,12 @@ def test_a_dataset_mix_mapping_is_refused_with_what_is_wrong(mix, match):
         run_study.collection_args(spec)
 
 
+def test_mix_thresholds_on_an_expert_dataset_are_refused():
+    spec = {"driver": "expert", "mix": {"take_cost": 60.0}, "scenarios": "suite27", "repeats": 1, "seed": 0}
+    with pytest.raises(ValueError, match="'mix:' thresholds are for driver: mix"):
+        run_study.collection_args(spec)
+
+
 def test_mix_share_refuses_bad_settings_before_any_pilot(capsys):
     """An unknown dataset, a non-mix dataset and a bad --grid entry (even after a good one) stop
     mix_share.py with a usage error before minutes of piloting, never with a traceback."""
@@ -88,6 +94,10 @@ def test_the_shipping_card_pairs_base_on_seed_data_and_schedule():
     assert ship_v2.bases_of(study, done, study["runs"][0]) == [("b", "d")]
     del done["b"]
     assert ship_v2.bases_of(study, done, study["runs"][0]) == [("b_other", "e")]
+    # the report's paired tables: the same pairing, each run with a Base on its data, seed and schedule
+    import report_v2
+    assert report_v2.base_pairs(study, "paper_weight_decay") == [("b", "r")]
+    assert report_v2.base_pairs({**study, "runs": study["runs"][:3]}, "paper_weight_decay") == []
     line = ship_v2.collector({"driver": "mix", "expert": {"margin0": 0.16},
                               "mix": {"take_cost": 65.0, "release_cost": 22.0, "release_steps": 1}})
     assert "`margin0` 0.16 changed" in line and "exceeds 65, handing back after 1 step(s) below 22" in line

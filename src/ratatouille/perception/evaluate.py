@@ -1,5 +1,5 @@
-"""Evaluate a detector checkpoint on held-out synthetic frames: AP50 within 10 m, recall by range,
-and the 3-D position error of matched detections.
+"""Evaluate a detector checkpoint on held-out synthetic frames: AP50 and recall within 10 m (also
+per sensor and width), recall by range, and the 3-D position error of matched detections.
 
     python -m ratatouille.perception.evaluate models/yolox_nano_person.pth [--frames 200] [--seed 9] [--world realistic]
 
@@ -57,7 +57,7 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
         meta = f.meta if f.meta is not None else renderer.meta
         sensors.setdefault(f"{meta.prod_line or 'OS-0-128'} {f.range.shape[1]}", []).append(i)
     res["by_sensor"] = {}
-    for name, idx in sorted(sensors.items()):
+    for name, idx in sorted(sensors.items(), key=lambda kv: (kv[0].split()[0], int(kv[0].split()[1]))):
         sub = evaluate_detections([data[i] for i in idx], [dets[i] for i in idx], max_range=10.0,
                                   recall_score=position_score)
         res["by_sensor"][name] = {"frames": len(idx), "people": sub["people"], "ap50": sub["ap50"],

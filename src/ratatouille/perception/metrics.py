@@ -60,7 +60,7 @@ def average_precision(scores: np.ndarray, outcome: np.ndarray, n_gt: int) -> flo
 
 def evaluate_detections(frames, detections, max_range: float = 10.0,
                         range_bins=(0, 2, 4, 6, 8, 10, 15, 20), recall_score: float = 0.3) -> dict:
-    """AP50 for people within ``max_range`` and recall (at ``recall_score``) by range bin.
+    """AP50 and recall (at ``recall_score``) for people within ``max_range``, and recall by range bin.
 
     Parameters
     ----------

@@ -213,16 +213,16 @@ def cmd_collect(args: argparse.Namespace) -> int:
     from .collect import collect
     from .scenarios import load_scenarios
 
+    if args.expert_margin is not None and args.driver is None:
+        # The default driver is the mix, whose thresholds were tuned for the frozen expert: a
+        # margin must say whose it is (it once took --driver expert only), never quietly go into a mix.
+        raise ValueError("--expert-margin needs --driver expert (the expert alone) or --driver mix (the expert "
+                         "inside the mix)")
     extra = []
     if args.generated_train:
         from .generator import generate
         extra = generate("train", args.generated_train, first=args.generated_first)
     scenarios = load_scenarios(args.scenarios) if args.repeats > 0 else []
-    if args.expert_margin is not None and args.driver is None:
-        # The default driver is the mix, whose thresholds were tuned for the frozen expert: a
-        # margin alone must not quietly collect a mix (before, it meant the expert alone).
-        raise ValueError("--expert-margin needs --driver expert (the expert alone) or --driver mix (the expert "
-                         "inside the mix)")
     driver, expert = args.driver or "mix", None
     if driver == "mix":
         from .drivers import MixConfig
