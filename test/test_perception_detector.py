@@ -70,6 +70,19 @@ def test_per_sensor_figures_add_up_to_the_overall_ones():
     assert sum(r["false_positives"] for r in res["by_sensor"].values()) == res["false_positives"]
 
 
+def test_a_paired_comparison_of_thresholds_on_one_checkpoint():
+    """``compare_checkpoints`` on one checkpoint: at the same threshold every difference and
+    interval is 0; at a higher one AP50 is unchanged (it ranks every score) and recall cannot rise."""
+    from ratatouille.perception.evaluate import compare_checkpoints
+
+    same = compare_checkpoints(str(MODEL), str(MODEL), 0.4, 0.4, frames=6, seed=HELD_OUT_SEED, resamples=20)
+    for k in ("ap50", "recall"):
+        assert same[k]["diff"] == same[k]["low"] == same[k]["high"] == 0.0
+    higher = compare_checkpoints(str(MODEL), str(MODEL), 0.3, 0.8, frames=6, seed=HELD_OUT_SEED, resamples=20)
+    assert higher["ap50"]["diff"] == 0.0 and higher["recall"]["diff"] < 0.0 and higher["recall"]["high"] <= 0.0
+    assert higher["recall"]["baseline"] == pytest.approx(higher["recall"]["candidate"] - higher["recall"]["diff"])
+
+
 def test_tracks_from_detections_follow_the_people(detector):
     """A held-out simulator episode at 10 Hz: the robot drives slowly along the path while people walk."""
     sc = next(s for s in load_scenarios("suite27") if s.name == "straight_s1_d6")
