@@ -124,5 +124,7 @@ def test_sensor_shares_reweight_the_realistic_sensors(tmp_path):
         train_detector(DetectorTrainConfig(world="realistic", sensor_shares="1,2", threads=threads + 1), tmp_path / "a")
     with pytest.raises(ValueError, match="realistic world's sensors"):
         train_detector(DetectorTrainConfig(world="v1", sensor_shares="1,1,1,1,1", threads=threads + 1), tmp_path / "b")
+    with pytest.raises(ValueError, match="world must be 'v1' or 'realistic'"):
+        train_detector(DetectorTrainConfig(world="v2", threads=threads + 1), tmp_path / "c")
     # nothing was started: no run directory, and the test process keeps its torch threads
-    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists() and torch.get_num_threads() == threads
+    assert not any((tmp_path / d).exists() for d in "abc") and torch.get_num_threads() == threads

@@ -178,6 +178,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
 
     # The sensor shares and the --init checkpoint are checked before minutes of frame generation,
     # and before the run directory or the process's torch threads are touched.
+    if cfg.world not in ("v1", "realistic"):
+        raise ValueError(f"world must be 'v1' or 'realistic', got {cfg.world!r}")
     sensor_shares(cfg.sensor_shares)
     if cfg.sensor_shares and cfg.world != "realistic":
         raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
@@ -192,11 +194,9 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
         renderer = make_renderer(cfg.width)
         train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
         val_frames = make_frames(cfg.val_seed, cfg.val_frames, renderer)
-    elif cfg.world == "realistic":
+    else:   # realistic (checked above)
         train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress, shares=cfg.sensor_shares)
         val_frames = make_realistic_frames(cfg.val_seed, cfg.val_frames)
-    else:
-        raise ValueError(f"world must be 'v1' or 'realistic', got {cfg.world!r}")
     bg_train, bg_val, bg_frames, bg_owner = _background_data(cfg) if cfg.backgrounds else ([], [], [], [])
     n_synth = len(train_frames)
     # the people-free scans themselves are training frames too (every detection on one is wrong)
