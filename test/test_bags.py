@@ -8,7 +8,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +21,7 @@ from ratatouille.bags.extract import ExtractConfig, extract_bag
 from ratatouille.core.sources import SOURCE_EXPERT, SOURCE_MPC
 from ratatouille.core.topics import TOPICS
 from ratatouille.bags.types import MSG_DIR, typestore
-from ratatouille.bags.writer import BagWriteError, BagWriter
+from ratatouille.bags.writer import BagWriter
 from ratatouille.runtime.mux import JoyMapping, MuxConfig, OverrideMux
 from ratatouille.core.state_assembly import AssemblerConfig, StateAssembler
 

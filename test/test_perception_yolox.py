@@ -85,8 +85,6 @@ def test_postprocess_threshold_and_nms():
 
 
 def test_simota_assigns_cells_of_each_box_and_loss_falls_when_fitting():
-    from ratatouille.perception.yolox.loss import simota_assign, yolox_loss
-
     threads = torch.get_num_threads()
     torch.set_num_threads(1)   # a shared 2-core machine: two OpenMP threads wait on each other
     try:

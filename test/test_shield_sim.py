@@ -4,10 +4,6 @@ from __future__ import annotations
 
 import json
 
-import numpy as np
-import pytest
-import torch
-
 from ratatouille.core.shield import ShieldConfig
 from ratatouille.sim.cli import main
 from ratatouille.sim.config import SimConfig

@@ -18,7 +18,6 @@ path: one standing, three walking. `straight_s2_d3`, used before, is marginal fo
 shipped in stop 16: it passes the goal on one of its four seeds.)
 """
 
-from pathlib import Path
 
 import pytest
 

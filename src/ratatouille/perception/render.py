@@ -17,7 +17,7 @@ reflectivity, then ouster-ros style auto-exposure of the reflectivity to 0..6553
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -525,7 +525,7 @@ class WorldScene:
         hx, hy = np.asarray(area_half, dtype=np.float64) + margin
         self.walls_world = room_walls(rng, centre, hx, hy, 0.0, open_prob=0.25)
         # clutter in a band just inside the walls, clear of where people walk
-        pts, cyl = [], []
+        cyl = []
         for _ in range(clutter * 10):
             if len(cyl) >= clutter:
                 break

@@ -136,7 +136,6 @@ def _names(text: str) -> list[str]:
 
 def mine_hard_negatives(model: YOLOX, scans, channels: str, score: float = 0.2) -> list[np.ndarray]:
     """Centre columns of the detections at or above ``score`` on each people-free scan."""
-    from .real_data import RealScan  # noqa: F401  (the scans' type)
     out = []
     for boxes, scores in predict_frames(model, scans, channels, score_threshold=score):
         out.append(((boxes[:, 0] + boxes[:, 2]) / 2).astype(np.int64) if len(boxes) else np.zeros(0, np.int64))
