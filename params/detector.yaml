@@ -4,4 +4,4 @@
 # 0.1 false positives per real frame, cross-validated over the seven real scans.
 /**:
   ros__parameters:
-    score_threshold: 0.58
+    score_threshold: 0.6
