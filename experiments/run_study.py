@@ -114,10 +114,28 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
         stats = collect(out=path, workers=workers, success_only=True, progress_bar=True,
                         shard_dir=WORK / "data" / f"{name}_shards" if args["extra"] else None, **args)
     stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)))
-    write_result(RESULTS / f"data_{name}.json", stats, commit, f"study: dataset {name}")
+    record = RESULTS / f"data_{name}.json"
+    if record.exists():
+        stats = recollection_record(json.loads(record.read_text()), stats)
+        print(f"[study] {name} was collected again (runs/ was lost): {stats['recollections'][-1]}", flush=True)
+    write_result(record, stats, commit, f"study: dataset {name}")
     print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
           f"expert share {stats['expert_share']:.1%}", flush=True)
     return path
+
+
+def recollection_record(first: dict, again: dict) -> dict:
+    """``first`` (the record the study's earlier runs trained on) with ``again``, a later collection
+    of the same spec, appended to its ``recollections``. The first record is kept as it was: the
+    expert is deterministic on one CPU but not across CPUs, so a collection on another machine can
+    keep other samples, and which runs trained on which collection must stay readable."""
+    from ratatouille.sim.evaluate import reference_fingerprint
+
+    keys = ("episodes", "kept", "samples", "expert_steps", "expert_share", "collect_s")
+    entry = {k: again[k] for k in keys if k in again}
+    entry.update(cpu=reference_fingerprint()["cpu"], date=time.strftime("%Y-%m-%d"),
+                 same_samples_as_first=again.get("samples") == first.get("samples"))
+    return {**first, "recollections": [*first.get("recollections", []), entry]}
 
 
 def subset_dataset(source: Path, out: Path, samples: int, seed: int) -> dict:

@@ -109,3 +109,12 @@ def test_a_study_with_a_run_on_an_unknown_dataset_is_refused(tmp_path):
                    "schedule: cpu\nruns:\n  - {name: r, preset: ratatouille, data: b, seed: 0}\n")
     with pytest.raises(ValueError, match="unknown dataset 'b'"):
         run_study.load_study(bad)
+
+
+def test_a_recollection_keeps_the_first_record_and_says_whether_it_matches():
+    first = {"spec": {"driver": "expert"}, "kept": 10, "samples": 700, "collect_s": 5.0}
+    again = run_study.recollection_record(first, {"kept": 10, "samples": 702, "collect_s": 9.0, "spec": {}})
+    assert {k: again[k] for k in first} == first
+    assert again["recollections"][0]["samples"] == 702 and again["recollections"][0]["same_samples_as_first"] is False
+    twice = run_study.recollection_record(again, {"kept": 10, "samples": 700, "collect_s": 8.0})
+    assert [r["same_samples_as_first"] for r in twice["recollections"]] == [False, True]
