@@ -43,9 +43,9 @@ def test_the_cache_is_used_under_its_own_fingerprint(items, first_run, tmp_path,
     ref = expert_reference(SCENES)
     assert list(ref.values()) == [e["reward"] for e in first_run]
     doc = json.loads((tmp_path / "expert_reference.json").read_text())
-    assert doc["fingerprint"] == reference_fingerprint()
+    assert [sec["fingerprint"] for sec in doc["caches"]] == [reference_fingerprint()]
     # Poison the cached returns: a fresh call under the same fingerprint must return them unchanged.
-    doc["returns"] = {k: 123.0 for k in doc["returns"]}
+    doc["caches"][0]["returns"] = {k: 123.0 for k in doc["caches"][0]["returns"]}
     (tmp_path / "expert_reference.json").write_text(json.dumps(doc))
     assert set(expert_reference(SCENES).values()) == {123.0}
 
@@ -60,11 +60,31 @@ def test_a_cache_made_elsewhere_is_rebuilt_not_trusted(items, first_run, tmp_pat
     expert_reference(SCENES)
     path = tmp_path / "expert_reference.json"
     doc = json.loads(path.read_text())
-    doc["returns"] = {k: 123.0 for k in doc["returns"]}
+    doc["caches"][0]["returns"] = {k: 123.0 for k in doc["caches"][0]["returns"]}
     path.write_text(json.dumps(doc))
     stale(doc, monkeypatch)
     assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
-    assert json.loads(path.read_text())["fingerprint"] == reference_fingerprint()
+    assert reference_fingerprint() in [sec["fingerprint"] for sec in json.loads(path.read_text())["caches"]]
+
+
+def test_another_cpus_section_is_kept_and_other_codes_dropped(items, first_run, tmp_path, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    path = tmp_path / "expert_reference.json"
+    here = reference_fingerprint()
+    elsewhere = {**here, "cpu": "another CPU"}
+    old_code = {**here, "code_sha256": "0" * 64}
+    # The format before sections (one fingerprint, made on another CPU) reads as one section.
+    path.write_text(json.dumps({"fingerprint": elsewhere, "returns": {"k": 1.0}}))
+    assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
+    sections = {sec["fingerprint"]["cpu"]: sec for sec in json.loads(path.read_text())["caches"]}
+    assert set(sections) == {here["cpu"], "another CPU"} and sections["another CPU"]["returns"] == {"k": 1.0}
+    # Returns made by other code are stale on every machine: the next write drops them.
+    doc = json.loads(path.read_text())
+    doc["caches"].append({"fingerprint": old_code, "returns": {"k": 2.0}})
+    path.write_text(json.dumps(doc))
+    ev.store_reference(items[:1], [type("R", (), {"reward": 5.0})()])
+    prints = [sec["fingerprint"] for sec in json.loads(path.read_text())["caches"]]
+    assert old_code not in prints and here in prints and elsewhere in prints
 
 
 def test_the_old_flat_cache_format_is_stale(items, first_run, tmp_path, monkeypatch):

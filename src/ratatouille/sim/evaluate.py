@@ -222,25 +222,57 @@ def _cache_path() -> Path:
     return cache_dir() / "expert_reference.json"
 
 
-def _read_cache() -> dict:
-    """The cached returns made under this fingerprint ({} when missing, corrupt or stale)."""
+#: The fingerprint's fields that name the machine, not the code: a cache made under the same code
+#: and libraries on another CPU is kept beside this CPU's (a study that resumes on another machine
+#: finds its own returns again), never used here.
+_MACHINE_FIELDS = ("cpu", "machine")
+
+
+def _same_code(a: dict, b: dict) -> bool:
+    strip = lambda fp: {k: v for k, v in fp.items() if k not in _MACHINE_FIELDS}  # noqa: E731
+    return strip(a) == strip(b)
+
+
+def _read_sections() -> list[dict]:
+    """The cache file's sections, ``{"fingerprint": ..., "returns": ...}`` each ([] when missing or
+    corrupt). A file of one section (``{"fingerprint", "returns"}``: the format before sections)
+    reads as that section."""
     path = _cache_path()
     try:
         doc = json.loads(path.read_text()) if path.exists() else {}
     except (OSError, ValueError):
-        return {}  # a corrupt cache is rebuilt, never trusted
-    if not isinstance(doc, dict) or doc.get("fingerprint") != reference_fingerprint():
-        return {}  # made by other code, libraries or another CPU: rebuilt, never compared
-    returns = doc.get("returns")
-    return dict(returns) if isinstance(returns, dict) else {}
+        return []  # a corrupt cache is rebuilt, never trusted
+    if not isinstance(doc, dict):
+        return []
+    sections = [doc] if "fingerprint" in doc else doc.get("caches", [])
+    if not isinstance(sections, list):
+        return []
+    return [sec for sec in sections if isinstance(sec, dict) and isinstance(sec.get("fingerprint"), dict)
+            and isinstance(sec.get("returns"), dict)]
+
+
+def _read_cache() -> dict:
+    """The cached returns made under this fingerprint ({} when missing, corrupt or stale)."""
+    fp = reference_fingerprint()
+    for sec in _read_sections():
+        if sec["fingerprint"] == fp:
+            return dict(sec["returns"])
+    return {}  # made by other code, libraries or another CPU: rebuilt, never compared
 
 
 def _write_cache(new: dict) -> None:
+    """Add ``new`` to this fingerprint's section; keep other CPUs' sections of the same code and
+    libraries, drop every section made by other code (stale on every machine)."""
     path = _cache_path()
-    doc = {"fingerprint": reference_fingerprint(), "returns": {**_read_cache(), **new}}
+    fp = reference_fingerprint()
+    sections = _read_sections()
+    mine = next((sec["returns"] for sec in sections if sec["fingerprint"] == fp), {})
+    kept = [sec for sec in sections if sec["fingerprint"] != fp and _same_code(sec["fingerprint"], fp)]
+    kept.append({"fingerprint": fp, "returns": {**mine, **new}})
+    kept.sort(key=lambda sec: json.dumps(sec["fingerprint"], sort_keys=True))
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(doc, indent=1, sort_keys=True))
+    tmp.write_text(json.dumps({"caches": kept}, indent=1, sort_keys=True))
     tmp.replace(path)  # atomic: concurrent readers see the old or the new file
 
 
