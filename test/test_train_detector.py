@@ -35,6 +35,7 @@ def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path):
     _, meta = load_checkpoint(out / "detector.pth")
     train = meta["train"]
     assert train["background_scans"] == ["a", "b"] and train["held_out_scans"] == ["c"]
+    assert train["backgrounds"] == "scans" and train["init_sha256"] == ""   # the folder's name, never its path
     assert 0.05 <= meta["threshold"] <= 0.95
     choice = train["threshold_choice"]
     assert choice["basis"].startswith("training real scans a, b")          # never the held-out scan

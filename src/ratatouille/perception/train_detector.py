@@ -28,6 +28,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from ratatouille.core.contract import file_sha256
+
 from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
@@ -183,6 +185,9 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     if cfg.sensor_shares and cfg.world != "realistic":
         raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
+    # The file an --init path names is often the shipped model, which this run may replace: its hash says
+    # which weights it was.
+    init_sha256 = file_sha256(cfg.init) if cfg.init else ""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.threads)
@@ -266,7 +271,10 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     meta = {"channels": cfg.channels, "person_class": 0, "classes": ["person"],
             "input": {"height": 128, "width": cfg.width, "train_crop": cfg.crop},
             "threshold": threshold["threshold"],
-            "train": {**asdict(cfg), "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
+            # the scans' folder by its name only (a path on the training machine means nothing on the robot);
+            # the scans themselves are listed by name below
+            "train": {**asdict(cfg), "backgrounds": Path(cfg.backgrounds).name if cfg.backgrounds else "",
+                      "init_sha256": init_sha256, "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
                       "train_people": n_people, "validation": evals, "threshold_choice": threshold,
                       "background_scans": [s.name for s in bg_train], "held_out_scans": [s.name for s in bg_val],
                       "hard_negatives_mined": mined}}
