@@ -1,6 +1,6 @@
 """Reflectivity statistics of the network's input: real scans vs the two synthetic renderings.
 
-    python bench/reflectivity_histograms.py [--real-dir ../shared/real_ouster] [--frames 60] [--figure PATH]
+    python bench/reflectivity_histograms.py [--real-dir DIR (default: real_ouster in the external data folder, perception.real_data)] [--frames 60] [--figure PATH]
 
 For each source: the histogram of the 8-bit reflectivity channel (``reflec >> 8``) over returned
 pixels (each frame weighted equally), the share of saturated returns, the median and 90th
