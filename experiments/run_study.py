@@ -7,7 +7,9 @@ evaluate the exported policy on the evaluation suite and write
 ``experiments/results/<run>.json``. A run whose result file exists is skipped, so
 the study can span several sittings; ``--commit`` commits each result as it
 lands. Expert references (for the normalised reward) are cached in
-``experiments/cache`` so every sitting normalises against the same numbers.
+``experiments/cache``, one section per CPU model, so every sitting on one kind of CPU normalises
+against the same numbers (the expert differs in its last bits across CPUs; a result records the
+CPU that scored it).
 
     python experiments/run_study.py [--only NAME ...] [--max-runs N] [--workers 2] [--commit]
     python experiments/run_study.py --list
@@ -23,6 +25,7 @@ comparisons), and its result file holds those figures beside the training summar
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import shutil
@@ -89,17 +92,51 @@ def collection_args(spec: dict) -> dict:
             "no_cw": spec.get("no_cw", False), "extra": extra}
 
 
+def read_data_record(name: str) -> dict | None:
+    """results/data_<name>.json (None when the dataset was never collected). An unreadable record
+    is a ValueError: the study's runs trained on what it describes, so it is never overwritten."""
+    record = RESULTS / f"data_{name}.json"
+    if not record.exists():
+        return None
+    try:
+        doc = json.loads(record.read_text())
+    except ValueError as e:
+        raise ValueError(f"dataset {name}: {record} is unreadable ({e}); restore it from git") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"dataset {name}: {record} is not a JSON object; restore it from git")
+    return doc
+
+
+def dataset_sha256(path: Path) -> str:
+    """SHA-256 of a dataset's arrays (names, dtypes, shapes and bytes, in name order): two
+    collections with this digest hold the same samples. The .npz's own bytes are not hashed: its
+    zip entries carry the time they were written."""
+    import numpy as np
+
+    digest = hashlib.sha256()
+    with np.load(path, allow_pickle=False) as npz:
+        for key in sorted(npz.files):
+            arr = np.ascontiguousarray(npz[key])
+            digest.update(f"{key}|{arr.dtype.str}|{arr.shape}|".encode())
+            digest.update(arr.tobytes())
+    return digest.hexdigest()
+
+
 def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
-    """Collect dataset ``name`` unless it is on disk; its statistics go to results/data_<name>.json."""
+    """Collect dataset ``name`` unless it is on disk; its statistics go to results/data_<name>.json.
+
+    The record is checked before anything is collected: a dataset whose spec changed since its
+    record was written is refused (collecting it again would file new data under the old spec)."""
     from ratatouille.sim.collect import collect
 
     path = dataset_path(name)
+    first = read_data_record(name)
+    collected_with = first.get("spec") if first else None
+    if collected_with is not None and collected_with != spec:
+        where = str(path) if path.exists() else f"results/data_{name}.json"
+        raise ValueError(f"dataset {name}: {where} was collected with {collected_with}, the study now says "
+                         f"{spec}; remove it (and its shards) or name the new one differently")
     if path.exists():
-        recorded = RESULTS / f"data_{name}.json"
-        collected_with = json.loads(recorded.read_text()).get("spec") if recorded.exists() else None
-        if collected_with is not None and collected_with != spec:
-            raise ValueError(f"dataset {name}: {path} was collected with {collected_with}, the study now says "
-                             f"{spec}; remove it (and its shards) or name the new one differently")
         return path
     path.parent.mkdir(parents=True, exist_ok=True)
     print(f"[study] collecting dataset {name}: {spec}", flush=True)
@@ -113,14 +150,16 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
             raise ValueError(f"dataset {name}: {e}") from None
         stats = collect(out=path, workers=workers, success_only=True, progress_bar=True,
                         shard_dir=WORK / "data" / f"{name}_shards" if args["extra"] else None, **args)
-    stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)))
-    record = RESULTS / f"data_{name}.json"
-    if record.exists():
-        stats = recollection_record(json.loads(record.read_text()), stats)
-        print(f"[study] {name} was collected again (runs/ was lost): {stats['recollections'][-1]}", flush=True)
-    write_result(record, stats, commit, f"study: dataset {name}")
+    from ratatouille.sim.evaluate import reference_fingerprint
+
+    stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)),
+                 data_sha256=dataset_sha256(path), cpu=reference_fingerprint()["cpu"])
     print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
           f"expert share {stats['expert_share']:.1%}", flush=True)
+    if first is not None:
+        stats = recollection_record(first, stats)
+        print(f"[study] {name} was collected again (runs/ was lost): {stats['recollections'][-1]}", flush=True)
+    write_result(RESULTS / f"data_{name}.json", stats, commit, f"study: dataset {name}")
     return path
 
 
@@ -128,13 +167,19 @@ def recollection_record(first: dict, again: dict) -> dict:
     """``first`` (the record the study's earlier runs trained on) with ``again``, a later collection
     of the same spec, appended to its ``recollections``. The first record is kept as it was: the
     expert is deterministic on one CPU but not across CPUs, so a collection on another machine can
-    keep other samples, and which runs trained on which collection must stay readable."""
-    from ratatouille.sim.evaluate import reference_fingerprint
+    keep other samples. Which runs trained on which collection stays readable through
+    ``data_sha256``, recorded here and in every run's result.
 
-    keys = ("episodes", "kept", "samples", "expert_steps", "expert_share", "collect_s")
+    ``same_samples_as_first`` compares the datasets' digests; a first record from before digests
+    were kept can only show a difference (other sample counts: False), never sameness (None)."""
+    keys = ("episodes", "kept", "samples", "expert_steps", "expert_share", "outcomes", "collect_s",
+            "data_sha256", "cpu")
     entry = {k: again[k] for k in keys if k in again}
-    entry.update(cpu=reference_fingerprint()["cpu"], date=time.strftime("%Y-%m-%d"),
-                 same_samples_as_first=again.get("samples") == first.get("samples"))
+    if first.get("data_sha256") and again.get("data_sha256"):
+        same = first["data_sha256"] == again["data_sha256"]
+    else:
+        same = False if again.get("samples") != first.get("samples") else None
+    entry.update(date=time.strftime("%Y-%m-%d"), same_samples_as_first=same)
     return {**first, "recollections": [*first.get("recollections", []), entry]}
 
 
@@ -158,7 +203,9 @@ def subset_dataset(source: Path, out: Path, samples: int, seed: int) -> dict:
 
 def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(doc, indent=1, default=float) + "\n")
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(doc, indent=1, default=float) + "\n")
+    tmp.replace(path)  # atomic: a sitting cut off mid-write leaves the old record, never half a file
     if commit:
         paths = [str(path.relative_to(ROOT))]
         if (RESULTS / "curves").exists():
@@ -208,8 +255,12 @@ def start_training(run: dict, schedule: str, data: Path, threads: int) -> subpro
     return subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
 
 
-def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int) -> dict:
-    """Version 2: ``ratatouille eval --json`` on every evaluation set (intervals, per-episode rows)."""
+def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int, data: Path | None = None) -> dict:
+    """Version 2: ``ratatouille eval --json`` on every evaluation set (intervals, per-episode rows).
+    The result names the dataset it trained on by digest (``data_sha256``) and the CPU that scored
+    it (the expert references it is normalised by are that CPU's)."""
+    from ratatouille.sim.evaluate import reference_fingerprint
+
     checkpoint = out / "policy.pt"
     evals, t0 = {}, time.perf_counter()
     for name in sets:
@@ -225,8 +276,11 @@ def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int) -> dict
         evals[name]["outcomes"] = _count(e["outcome"] for e in doc["episodes"])
         evals[name]["per_episode"] = str(dest.relative_to(ROOT))
     summary = json.loads((out / "summary.json").read_text())
-    return {"run": run, "train": summary, "eval_s": time.perf_counter() - t0, "evals": evals,
-            "checkpoint": str(checkpoint.relative_to(ROOT))}
+    doc = {"run": run, "train": summary, "eval_s": time.perf_counter() - t0, "evals": evals,
+           "checkpoint": str(checkpoint.relative_to(ROOT)), "cpu": reference_fingerprint()["cpu"]}
+    if data is not None:
+        doc["data_sha256"] = dataset_sha256(data)
+    return doc
 
 
 def warm_validation_reference(study: dict, runs: list[dict], workers: int) -> None:
@@ -263,7 +317,7 @@ def main_v2(study: dict, runs: list[dict], args) -> int:
                 raise SystemExit(f"[study] training {run['name']} failed (see {WORK / run['name'] / 'train.log'})")
         for run, _ in procs:
             out = WORK / run["name"]
-            doc = evaluate_run_v2(run, out, sets, args.workers)
+            doc = evaluate_run_v2(run, out, sets, args.workers, dataset_path(run["data"]))
             keep_curves(run["name"], out)
             write_result(RESULTS / f"{run['name']}.json", doc, args.commit, f"study v2: {run['name']} result")
             line = "; ".join(f"{n}: SR {e['success_rate']:.3f} CPM {e['collisions_per_meter']:.4f} "

@@ -116,5 +116,41 @@ def test_a_recollection_keeps_the_first_record_and_says_whether_it_matches():
     again = run_study.recollection_record(first, {"kept": 10, "samples": 702, "collect_s": 9.0, "spec": {}})
     assert {k: again[k] for k in first} == first
     assert again["recollections"][0]["samples"] == 702 and again["recollections"][0]["same_samples_as_first"] is False
+    # equal counts without digests cannot show the same samples: unknown, not True
     twice = run_study.recollection_record(again, {"kept": 10, "samples": 700, "collect_s": 8.0})
-    assert [r["same_samples_as_first"] for r in twice["recollections"]] == [False, True]
+    assert [r["same_samples_as_first"] for r in twice["recollections"]] == [False, None]
+    hashed = {**first, "data_sha256": "a" * 64}
+    same = run_study.recollection_record(hashed, {"samples": 700, "data_sha256": "a" * 64, "outcomes": {"goal": 10}})
+    other = run_study.recollection_record(hashed, {"samples": 700, "data_sha256": "b" * 64})
+    assert same["recollections"][0]["same_samples_as_first"] is True
+    assert same["recollections"][0]["outcomes"] == {"goal": 10}
+    assert other["recollections"][0]["same_samples_as_first"] is False
+
+
+def test_the_dataset_digest_follows_the_arrays_not_the_file(tmp_path):
+    import numpy as np
+
+    arrays = {"obs": np.arange(12, dtype=np.float32).reshape(3, 4), "episode": np.array([0, 0, 1])}
+    np.savez(tmp_path / "a.npz", **arrays)
+    np.savez_compressed(tmp_path / "b.npz", **dict(reversed(arrays.items())))  # other bytes, same arrays
+    changed = {**arrays, "obs": arrays["obs"].copy()}
+    changed["obs"][2, 3] = 11.5
+    np.savez(tmp_path / "c.npz", **changed)
+    digest = run_study.dataset_sha256
+    assert digest(tmp_path / "a.npz") == digest(tmp_path / "b.npz")
+    assert digest(tmp_path / "a.npz") != digest(tmp_path / "c.npz")
+
+
+def test_a_changed_or_unreadable_data_record_is_refused_before_any_collection(tmp_path, monkeypatch):
+    monkeypatch.setattr(run_study, "RESULTS", tmp_path / "results")
+    monkeypatch.setattr(run_study, "WORK", tmp_path / "runs")  # no dataset on disk: it would be collected
+    spec = {"driver": "expert", "scenarios": "suite27", "repeats": 1, "seed": 0}
+    record = tmp_path / "results" / "data_d.json"
+    run_study.write_result(record, {"spec": {**spec, "seed": 1}, "samples": 5}, False, "")
+    assert [p.name for p in record.parent.iterdir()] == ["data_d.json"]  # no temporary file left
+    with pytest.raises(ValueError, match="collected with"):
+        run_study.ensure_dataset("d", spec, workers=1, commit=False)
+    record.write_text('{"spec": ')  # cut off mid-write
+    with pytest.raises(ValueError, match="unreadable"):
+        run_study.ensure_dataset("d", spec, workers=1, commit=False)
+    assert not (tmp_path / "runs").exists()  # refused before anything was collected
