@@ -50,21 +50,27 @@ def test_the_cache_is_used_under_its_own_fingerprint(items, first_run, tmp_path,
     assert set(expert_reference(SCENES).values()) == {123.0}
 
 
-@pytest.mark.parametrize("stale", [
-    lambda doc, mp: mp.setattr(ev, "_cpu_model", lambda: "another CPU"),
-    lambda doc, mp: mp.setattr(ev, "SIM_VERSION", "sim-0"),
-    lambda doc, mp: mp.setattr(ev.np, "__version__", "0.0.1"),
+@pytest.mark.parametrize("stale, old_section_kept", [
+    (lambda mp: mp.setattr(ev, "_cpu_model", lambda: "another CPU"), True),
+    (lambda mp: mp.setattr(ev, "_cpu_features", lambda: "SSE SSE2"), True),   # same model name, other SIMD
+    (lambda mp: mp.setattr(ev, "SIM_VERSION", "sim-0"), False),
+    (lambda mp: mp.setattr(ev.np, "__version__", "0.0.1"), False),
 ])
-def test_a_cache_made_elsewhere_is_rebuilt_not_trusted(items, first_run, tmp_path, monkeypatch, stale):
+def test_a_cache_made_elsewhere_is_rebuilt_not_trusted(items, first_run, tmp_path, monkeypatch, stale,
+                                                       old_section_kept):
     monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
     expert_reference(SCENES)
     path = tmp_path / "expert_reference.json"
     doc = json.loads(path.read_text())
+    before = doc["caches"][0]["fingerprint"]
     doc["caches"][0]["returns"] = {k: 123.0 for k in doc["caches"][0]["returns"]}
     path.write_text(json.dumps(doc))
-    stale(doc, monkeypatch)
+    stale(monkeypatch)
     assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
-    assert reference_fingerprint() in [sec["fingerprint"] for sec in json.loads(path.read_text())["caches"]]
+    prints = [sec["fingerprint"] for sec in json.loads(path.read_text())["caches"]]
+    # another machine's section stays (a study moving back finds it); other code's is dropped
+    expected = [before, reference_fingerprint()] if old_section_kept else [reference_fingerprint()]
+    assert sorted(prints, key=json.dumps) == sorted(expected, key=json.dumps)
 
 
 def test_another_cpus_section_is_kept_and_other_codes_dropped(items, first_run, tmp_path, monkeypatch):
@@ -74,10 +80,12 @@ def test_another_cpus_section_is_kept_and_other_codes_dropped(items, first_run, 
     elsewhere = {**here, "cpu": "another CPU"}
     old_code = {**here, "code_sha256": "0" * 64}
     # The format before sections (one fingerprint, made on another CPU) reads as one section.
-    path.write_text(json.dumps({"fingerprint": elsewhere, "returns": {"k": 1.0}}))
+    # Its returns are poisoned under the scenes' real keys: they must never be read here.
+    keys = [ev._episode_key(sc, seed) for sc, seed in items]
+    path.write_text(json.dumps({"fingerprint": elsewhere, "returns": {"k": 1.0, **{k: 123.0 for k in keys}}}))
     assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
     sections = {sec["fingerprint"]["cpu"]: sec for sec in json.loads(path.read_text())["caches"]}
-    assert set(sections) == {here["cpu"], "another CPU"} and sections["another CPU"]["returns"] == {"k": 1.0}
+    assert set(sections) == {here["cpu"], "another CPU"} and sections["another CPU"]["returns"]["k"] == 1.0
     # Returns made by other code are stale on every machine: the next write drops them.
     doc = json.loads(path.read_text())
     doc["caches"].append({"fingerprint": old_code, "returns": {"k": 2.0}})
@@ -95,5 +103,5 @@ def test_the_old_flat_cache_format_is_stale(items, first_run, tmp_path, monkeypa
 
 def test_the_fingerprint_names_code_libraries_and_cpu():
     fp = reference_fingerprint()
-    assert {"sim_version", "code_sha256", "numpy", "pyrvo", "python", "cpu", "machine"} <= set(fp)
-    assert len(fp["code_sha256"]) == 64 and fp["cpu"]
+    assert {"sim_version", "code_sha256", "numpy", "pyrvo", "python", "cpu", "cpu_features", "machine"} <= set(fp)
+    assert len(fp["code_sha256"]) == 64 and fp["cpu"] and fp["cpu_features"] not in ("", "unknown")

@@ -170,10 +170,29 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+def _cpu_features() -> str:
+    """The SIMD features numpy dispatches its kernels on here, space-separated: machines with one
+    ``model name`` (these VMs print a generic "AMD EPYC") may differ in them, and so in a CEM
+    expert's last bits. Falls back to the kernel's ``flags`` line where numpy does not say."""
+    try:
+        from numpy.core._multiarray_umath import __cpu_features__ as features
+        return " ".join(sorted(name for name, on in features.items() if on))
+    except ImportError:
+        pass
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return " ".join(sorted(line.split(":", 1)[1].split()))
+    except OSError:
+        pass
+    return "unknown"
+
+
 def reference_fingerprint() -> dict:
     """Everything that changes an expert return besides the episode itself.
 
-    The simulator's code, the numeric libraries' versions and the CPU model: the same episode
+    The simulator's code, the numeric libraries' versions and the CPU (its model name and the
+    SIMD features numpy uses on it): the same episode
     gives bit-identical returns on every run of one machine and with any number of workers, but
     not across CPUs (vectorised maths differs in the last bits, and a CEM expert amplifies that).
     A cache made elsewhere is rebuilt here rather than compared.
@@ -187,7 +206,7 @@ def reference_fingerprint() -> dict:
 
     return {"sim_version": SIM_VERSION, "code_sha256": code.hexdigest(), "python": platform.python_version(),
             "numpy": np.__version__, "pyrvo": getattr(pyrvo, "__version__", _dist_version("pyrvo")),
-            "machine": platform.machine(), "cpu": _cpu_model()}
+            "machine": platform.machine(), "cpu": _cpu_model(), "cpu_features": _cpu_features()}
 
 
 def _dist_version(name: str) -> str:
@@ -225,7 +244,7 @@ def _cache_path() -> Path:
 #: The fingerprint's fields that name the machine, not the code: a cache made under the same code
 #: and libraries on another CPU is kept beside this CPU's (a study that resumes on another machine
 #: finds its own returns again), never used here.
-_MACHINE_FIELDS = ("cpu", "machine")
+_MACHINE_FIELDS = ("cpu", "cpu_features", "machine")
 
 
 def _same_code(a: dict, b: dict) -> bool:
