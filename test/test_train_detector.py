@@ -20,28 +20,35 @@ def test_train_detector_writes_model_curves_and_metrics(tmp_path):
     assert summary["validation"][-1]["step"] == 4
 
 
-def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path):
+def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path, monkeypatch):
     """--world realistic, people composited into a (fixture) scan directory, one scan held out:
     the held-out scan is never trained on and scores the stored threshold."""
     from test_perception_eval_real import write_scan_dir
 
+    from ratatouille import REPO_ROOT
+    from ratatouille.core.contract import file_sha256
+
     scans = write_scan_dir(tmp_path / "scans", names=("a", "b", "c"))
     out = tmp_path / "det"
+    init = REPO_ROOT / "models" / "yolox_nano_person.pth"
+    monkeypatch.chdir(scans)
     code = main(["train-detector", "--out", str(out), "--frames", "6", "--val-frames", "3", "--steps", "4",
                  "--batch", "2", "--eval-every", "2", "--no-progress", "--threads", "1", "--world", "realistic",
-                 "--backgrounds", str(scans), "--val-backgrounds", "c", "--background-frames", "4",
-                 "--hard-negative-share", "0.5"])
+                 "--backgrounds", ".", "--val-backgrounds", "c", "--background-frames", "4",
+                 "--hard-negative-share", "0.5", "--init", str(init)])
     assert code == 0
     _, meta = load_checkpoint(out / "detector.pth")
     train = meta["train"]
     assert train["background_scans"] == ["a", "b"] and train["held_out_scans"] == ["c"]
-    assert train["backgrounds"] == "scans" and train["init_sha256"] == ""   # the folder's name, never its path
+    # folders and files by name, never by their path on the training machine; the init by its digest
+    assert train["backgrounds"] == "scans" and train["init"] == "yolox_nano_person.pth"
+    assert train["init_sha256"] == file_sha256(init) and str(tmp_path) not in json.dumps(meta)
     assert 0.05 <= meta["threshold"] <= 0.95
     choice = train["threshold_choice"]
     assert choice["basis"].startswith("training real scans a, b")          # never the held-out scan
     assert set(choice["held_out_real_fp"]) == {"c"}
     assert all("real_fp_per_frame_at_0.4" in e for e in train["validation"])
-    assert len(train["hard_negatives_mined"]) == 1          # mined after the first evaluation
+    assert len(train["hard_negatives_mined"]) == 2          # from the --init weights, then after the first evaluation
 
 
 def test_a_scan_both_trained_on_and_held_out_is_refused(tmp_path):
