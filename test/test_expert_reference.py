@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import multiprocessing as mp
+import os
 
 import pytest
 
@@ -105,3 +107,21 @@ def test_the_fingerprint_names_code_libraries_and_cpu():
     fp = reference_fingerprint()
     assert {"sim_version", "code_sha256", "numpy", "pyrvo", "python", "cpu", "cpu_features", "machine"} <= set(fp)
     assert len(fp["code_sha256"]) == 64 and fp["cpu"] and fp["cpu_features"] not in ("", "unknown")
+
+
+def _write_keys(cache: str, prefix: str, n: int) -> None:
+    os.environ["RATATOUILLE_CACHE"] = cache
+    for i in range(n):
+        ev._write_cache({f"{prefix}{i}": float(i)})
+
+
+def test_two_writers_at_once_lose_no_returns(tmp_path, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    ctx = mp.get_context("spawn")
+    procs = [ctx.Process(target=_write_keys, args=(str(tmp_path), p, 40)) for p in ("a", "b")]
+    for proc in procs:
+        proc.start()
+    for proc in procs:
+        proc.join(60)
+    assert [proc.exitcode for proc in procs] == [0, 0]
+    assert set(ev._read_cache()) == {f"{p}{i}" for p in ("a", "b") for i in range(40)}

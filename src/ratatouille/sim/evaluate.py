@@ -11,6 +11,7 @@ and no second torch import), else spawned.
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
 import multiprocessing as mp
@@ -281,18 +282,22 @@ def _read_cache() -> dict:
 
 def _write_cache(new: dict) -> None:
     """Add ``new`` to this fingerprint's section; keep other CPUs' sections of the same code and
-    libraries, drop every section made by other code (stale on every machine)."""
+    libraries, drop every section made by other code (stale on every machine). Writers take a lock
+    on a file beside the cache (two study runs scored at once would otherwise lose each other's
+    new returns between read and replace); readers need none, the replace is atomic."""
     path = _cache_path()
     fp = reference_fingerprint()
-    sections = _read_sections()
-    mine = next((sec["returns"] for sec in sections if sec["fingerprint"] == fp), {})
-    kept = [sec for sec in sections if sec["fingerprint"] != fp and _same_code(sec["fingerprint"], fp)]
-    kept.append({"fingerprint": fp, "returns": {**mine, **new}})
-    kept.sort(key=lambda sec: json.dumps(sec["fingerprint"], sort_keys=True))
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps({"caches": kept}, indent=1, sort_keys=True))
-    tmp.replace(path)  # atomic: concurrent readers see the old or the new file
+    with open(path.with_name(f"{path.name}.lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        sections = _read_sections()
+        mine = next((sec["returns"] for sec in sections if sec["fingerprint"] == fp), {})
+        kept = [sec for sec in sections if sec["fingerprint"] != fp and _same_code(sec["fingerprint"], fp)]
+        kept.append({"fingerprint": fp, "returns": {**mine, **new}})
+        kept.sort(key=lambda sec: json.dumps(sec["fingerprint"], sort_keys=True))
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps({"caches": kept}, indent=1, sort_keys=True))
+        tmp.replace(path)  # atomic: concurrent readers see the old or the new file
 
 
 def store_reference(items: list[tuple[Scenario, int]], results: list[EpisodeResult]) -> None:
