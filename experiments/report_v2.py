@@ -16,7 +16,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "experiments"))
 
-from ratatouille.sim.metrics import fmt_interval, paired_difference, results_from_records  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ratatouille.sim.metrics import (CI_LEVEL, CI_METRICS, CI_RESAMPLES, CI_SEED, check_same_episodes,  # noqa: E402
+                                     fmt_interval, paired_difference, results_from_records, summarize)
+# The bootstrap's own pieces, so the pooled interval resamples exactly as the per-pair one does.
+from ratatouille.sim.metrics import _arrays, _percentile, _resample_indices, _resampled_metrics  # noqa: E402
 
 STUDY = ROOT / "experiments" / "study_v2.yaml"
 RESULTS = ROOT / "experiments" / "results" / "v2"
@@ -96,6 +101,76 @@ def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) ->
     return rows
 
 
+def pooled_paired_difference(pairs: list[tuple[list, dict | None, list, dict | None]],
+                             resamples: int = CI_RESAMPLES, seed: int = CI_SEED, level: float = CI_LEVEL) -> dict:
+    """B - A averaged over seeds: ``pairs`` holds one (A episodes, A's reference, B episodes, B's
+    reference) per seed, every run on the same episodes.
+
+    Returns metric -> ``{"diff", "episodes": (low, high), "seeds": (low, high)}``. ``diff`` is the
+    mean over seeds of each seed's ``summarize(B) - summarize(A)``. Two percentile-bootstrap
+    intervals: ``episodes`` resamples the episodes jointly across every run (the seeds fixed: how
+    sure the mean of these seeds is), ``seeds`` also draws the seeds with replacement in each
+    resample (the spread between seeds counts too; with three seeds a coarse interval)."""
+    if not pairs:
+        raise ValueError("no pairs to pool")
+    keys = [r.key for r in pairs[0][0]]
+    diffs, point = {k: [] for k in CI_METRICS}, {k: [] for k in CI_METRICS}
+    idx = _resample_indices(len(keys), resamples, seed)
+    for a, ref_a, b, ref_b in pairs:
+        check_same_episodes(pairs[0][0], a)
+        check_same_episodes(a, b)
+        order = {r.key: r for r in a}, {r.key: r for r in b}
+        a, b = [order[0][k] for k in keys], [order[1][k] for k in keys]
+        sa, sb = summarize(a, ref_a), summarize(b, ref_b)
+        ra, rb = _resampled_metrics(_arrays(a, ref_a), idx), _resampled_metrics(_arrays(b, ref_b), idx)
+        for k in CI_METRICS:
+            point[k].append(None if sa[k] is None or sb[k] is None else sb[k] - sa[k])
+            diffs[k].append(rb[k] - ra[k])
+    draw = np.random.default_rng(seed + 1).integers(0, len(pairs), size=(resamples, len(pairs)))
+    out = {}
+    for k in CI_METRICS:
+        if any(x is None for x in point[k]):
+            out[k] = {"diff": None, "episodes": None, "seeds": None}
+            continue
+        per_seed = np.stack(diffs[k])                                       # (seeds, resamples)
+        cols = np.arange(resamples)[:, None]
+        out[k] = {"diff": float(np.mean(point[k])), "episodes": _percentile(per_seed.mean(0), level),
+                  "seeds": _percentile(per_seed[draw, cols].mean(1), level)}
+    return out
+
+
+def pooled_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], study: dict) -> list[str]:
+    """One row per (preset, dataset) and set: the pairs of that preset and dataset that have run,
+    pooled over seeds (only where at least two seeds have)."""
+    spec = {r["name"]: (r["preset"], r["data"]) for r in study["runs"]}
+    by_data: dict = {}
+    for a, b in pairs:
+        if a in results and b in results:
+            by_data.setdefault(spec[b], []).append((a, b))
+    rows = ["| B - A, mean over seeds | data | set | seeds | SR | CPM | NT (s) | normalised reward | "
+            "norm., seeds resampled too |", "|---|---|---|---|---|---|---|---|---|"]
+    for (preset, data), group in by_data.items():
+        if len(group) < 2:
+            continue
+        for s in sets:
+            runs = []
+            for a, b in group:
+                ra, ref_a = episodes_of(results[a]["evals"][s]["per_episode"])
+                rb, ref_b = episodes_of(results[b]["evals"][s]["per_episode"])
+                runs.append((ra, ref_a, rb, ref_b))
+            d = pooled_paired_difference(runs)
+            cells = []
+            for key, _, fmt in METRICS:
+                x = d[key]
+                cells.append("-" if x["diff"] is None else fmt_interval(
+                    {"mean": x["diff"], "low": x["episodes"][0], "high": x["episodes"][1]}, "{:+" + fmt[2:]))
+            nr = d["normalized_reward"]
+            seeds_iv = "-" if nr["diff"] is None else f"[{nr['seeds'][0]:+.3f}, {nr['seeds'][1]:+.3f}]"
+            name = f"{preset} - {spec[group[0][0]][0]}"
+            rows.append(f"| {name} | {data} | {s} | {len(group)} | " + " | ".join(cells) + f" | {seeds_iv} |")
+    return rows if len(rows) > 2 else []
+
+
 #: The paper's real-world table (Real-to-Real): SR, CPM and NT (s) of the three learned systems.
 PAPER_REAL_WORLD = {"base": (0.38, 0.06, 23.3), "ratatouille": (0.79, 0.01, 28.2), "scand": (0.25, 0.08, 37.5)}
 
@@ -171,6 +246,9 @@ def section() -> str:
         "### Every run, on the test sets\n", "\n".join(run_rows(study, results, sets)), "",
         "### Base vs Ratatouille, paired on the same episodes\n",
         "\n".join(paired_rows(results, pairs, sets)), "",
+        *(["Pooled over seeds (each seed's pair on the same episodes; the interval beside each mean "
+           "resamples episodes with the seeds fixed, the last column also draws the seeds):\n",
+           "\n".join(pooled), ""] if (pooled := pooled_rows(results, pairs + shipped_pairs, sets, study)) else []),
         "The shipped recipe (`paper_weight_decay`: Ratatouille at the paper's weight decay) against "
         "Base, on the same data and seed:\n",
         "\n".join(paired_rows(results, shipped_pairs, sets)), "",

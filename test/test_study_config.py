@@ -154,3 +154,48 @@ def test_a_changed_or_unreadable_data_record_is_refused_before_any_collection(tm
     with pytest.raises(ValueError, match="unreadable"):
         run_study.ensure_dataset("d", spec, workers=1, commit=False)
     assert not (tmp_path / "runs").exists()  # refused before anything was collected
+
+
+def _episodes(seed: int, n: int = 40):
+    import numpy as np
+
+    from ratatouille.sim.metrics import EpisodeResult
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        outcome = rng.choice(["goal", "goal", "goal", "collision", "timeout"])
+        out.append(EpisodeResult(scenario=f"s{i % 4}", group="g", seed=i, outcome=str(outcome), steps=40,
+                                 time=float(rng.uniform(8, 20)), distance=float(rng.uniform(3, 9)),
+                                 reward=float(rng.normal(5, 3))))
+    reference = {r.key: float(r.reward + abs(rng.normal(2, 1))) for r in out}
+    return out, reference
+
+
+def test_pooling_one_pair_over_seeds_is_that_pairs_paired_difference():
+    import report_v2
+    from ratatouille.sim.metrics import paired_difference
+
+    (a, ref_a), (b, ref_b) = _episodes(1), _episodes(2)
+    one = paired_difference(a, b, ref_a, ref_b)
+    pooled = report_v2.pooled_paired_difference([(a, ref_a, list(reversed(b)), ref_b)])  # order must not matter
+    for k in ("success_rate", "collisions_per_meter", "normalized_reward"):
+        assert pooled[k]["diff"] == pytest.approx(one[k]["diff"])
+        assert pooled[k]["episodes"] == pytest.approx((one[k]["low"], one[k]["high"]))
+        assert pooled[k]["seeds"] == pytest.approx(pooled[k]["episodes"])   # one seed: nothing to draw
+
+
+def test_pooling_averages_the_seeds_and_the_seed_draw_widens_the_interval():
+    import report_v2
+    from ratatouille.sim.metrics import paired_difference
+
+    pairs = [(*_episodes(10 + s), *_episodes(20 + s)) for s in range(3)]
+    pooled = report_v2.pooled_paired_difference(pairs)
+    each = [paired_difference(a, b, ra, rb)["success_rate"]["diff"] for a, ra, b, rb in pairs]
+    assert pooled["success_rate"]["diff"] == pytest.approx(sum(each) / 3)
+    lo_e, hi_e = pooled["normalized_reward"]["episodes"]
+    lo_s, hi_s = pooled["normalized_reward"]["seeds"]
+    assert hi_s - lo_s > hi_e - lo_e
+    other = _episodes(3, n=39)
+    with pytest.raises(ValueError, match="same episodes"):
+        report_v2.pooled_paired_difference([pairs[0], (*other, *other)])
