@@ -125,3 +125,43 @@ def test_two_writers_at_once_lose_no_returns(tmp_path, monkeypatch):
         proc.join(60)
     assert [proc.exitcode for proc in procs] == [0, 0]
     assert set(ev._read_cache()) == {f"{p}{i}" for p in ("a", "b") for i in range(40)}
+
+
+def _unfeatured_section(returns: dict) -> dict:
+    """A section as written before fingerprints named the CPU's features."""
+    return {"fingerprint": {k: v for k, v in reference_fingerprint().items() if k != "cpu_features"},
+            "returns": returns}
+
+
+def test_a_section_from_before_cpu_features_is_adopted_once_it_reproduces(items, first_run, tmp_path, monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    path = tmp_path / "expert_reference.json"
+    keys = [ev._episode_key(sc, seed) for sc, seed in items]
+    true = dict(zip(keys, (e["reward"] for e in first_run)))
+    simulated = []
+    real_run = ev.run_parallel
+    monkeypatch.setattr(ev, "run_parallel", lambda d, its, *a, **kw: (simulated.extend(its), real_run(d, its, *a, **kw))[1])
+    path.write_text(json.dumps({"caches": [_unfeatured_section(true)]}))
+    assert list(expert_reference(SCENES).values()) == list(true.values())
+    assert len(simulated) == ev._ADOPTION_CHECKS < len(items)          # a check, not a rebuild
+    prints = [sec["fingerprint"] for sec in json.loads(path.read_text())["caches"]]
+    assert reference_fingerprint() in prints and ev._read_cache() == true
+
+
+def test_a_section_from_before_cpu_features_that_does_not_reproduce_is_not_adopted(items, first_run, tmp_path,
+                                                                                   monkeypatch):
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path))
+    keys = [ev._episode_key(sc, seed) for sc, seed in items]
+    wrong = {k: e["reward"] + 1e-9 for k, e in zip(keys, first_run)}     # another CPU's last bits
+    (tmp_path / "expert_reference.json").write_text(json.dumps({"caches": [_unfeatured_section(wrong)]}))
+    assert list(expert_reference(SCENES).values()) == [e["reward"] for e in first_run]
+    other_model = {**_unfeatured_section({k: e["reward"] for k, e in zip(keys, first_run)})}
+    other_model["fingerprint"]["cpu"] = "another CPU"
+    monkeypatch.setenv("RATATOUILLE_CACHE", str(tmp_path / "b"))
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "expert_reference.json").write_text(json.dumps({"caches": [other_model]}))
+    calls = []
+    real_run = ev.run_parallel
+    monkeypatch.setattr(ev, "run_parallel", lambda d, its, *a, **kw: (calls.append(len(its)), real_run(d, its, *a, **kw))[1])
+    expert_reference(SCENES)
+    assert calls == [len(items)]                    # another model name is never even checked

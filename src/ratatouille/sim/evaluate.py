@@ -224,11 +224,16 @@ def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: boo
 
     Returns are cached on disk by a hash of each episode's full specification, under the
     :func:`reference_fingerprint` of this code on this machine; a cache with another
-    fingerprint is stale and rebuilt, so only new episodes are simulated.
+    fingerprint is stale and rebuilt, so only new episodes are simulated. A section written
+    before fingerprints named the CPU's features is taken over only after a few of its episodes
+    re-simulate bit-identically here (:func:`_adopt_unfeatured_section`).
     """
     cache = _read_cache() if use_cache else {}
     items = episodes(scenarios)
     missing = [(sc, seed) for sc, seed in items if _episode_key(sc, seed) not in cache]
+    if missing and use_cache:
+        cache.update(_adopt_unfeatured_section(missing, workers))
+        missing = [(sc, seed) for sc, seed in items if _episode_key(sc, seed) not in cache]
     if missing:
         res, _ = run_parallel("expert", missing, workers, progress_bar=progress_bar, desc="expert reference")
         new = {_episode_key(sc, seed): r.reward for (sc, seed), r in zip(missing, res)}
@@ -238,13 +243,39 @@ def expert_reference(scenarios: list[Scenario], workers: int = 1, use_cache: boo
     return {f"{sc.name}|{seed}": cache[_episode_key(sc, seed)] for sc, seed in items}
 
 
+#: Episodes re-simulated before a section without ``cpu_features`` is taken as this machine's.
+_ADOPTION_CHECKS = 2
+
+
+def _adopt_unfeatured_section(items: list[tuple[Scenario, int]], workers: int) -> dict:
+    """The returns of a section made by this code on a CPU of this model name before fingerprints
+    recorded the CPU's features, if the first :data:`_ADOPTION_CHECKS` of ``items`` it holds give
+    bit-identical returns here; they are then written under this machine's fingerprint. {} when
+    no such section passes (one that fails is left as it is: it may be another machine's)."""
+    fp = reference_fingerprint()
+    for sec in _read_sections():
+        old = sec["fingerprint"]
+        if "cpu_features" in old or not _same_code(old, fp) or \
+                (old.get("cpu"), old.get("machine")) != (fp["cpu"], fp["machine"]):
+            continue
+        held = [(sc, seed) for sc, seed in items if _episode_key(sc, seed) in sec["returns"]][:_ADOPTION_CHECKS]
+        if not held:
+            continue
+        res, _ = run_parallel("expert", held, workers)
+        if all(r.reward == sec["returns"][_episode_key(sc, seed)] for (sc, seed), r in zip(held, res)):
+            _write_cache(dict(sec["returns"]))
+            return dict(sec["returns"])
+    return {}
+
+
 def _cache_path() -> Path:
     return cache_dir() / "expert_reference.json"
 
 
 #: The fingerprint's fields that name the machine, not the code: a cache made under the same code
 #: and libraries on another CPU is kept beside this CPU's (a study that resumes on another machine
-#: finds its own returns again), never used here.
+#: finds its own returns again), never used here (one without ``cpu_features``, from before they
+#: were recorded, is adopted by a machine of its model name that reproduces it).
 _MACHINE_FIELDS = ("cpu", "cpu_features", "machine")
 
 
