@@ -106,11 +106,11 @@ def pooled_paired_difference(pairs: list[tuple[list, dict | None, list, dict | N
     """B - A averaged over seeds: ``pairs`` holds one (A episodes, A's reference, B episodes, B's
     reference) per seed, every run on the same episodes.
 
-    Returns metric -> ``{"diff", "episodes": (low, high), "seeds": (low, high)}``. ``diff`` is the
-    mean over seeds of each seed's ``summarize(B) - summarize(A)``. Two percentile-bootstrap
-    intervals: ``episodes`` resamples the episodes jointly across every run (the seeds fixed: how
-    sure the mean of these seeds is), ``seeds`` also draws the seeds with replacement in each
-    resample (the spread between seeds counts too; with three seeds a coarse interval)."""
+    Returns metric -> ``{"diff", "per_seed", "low", "high"}``. ``diff`` is the mean over seeds of
+    each seed's ``summarize(B) - summarize(A)`` (``per_seed``); the interval is a percentile
+    bootstrap that resamples the episodes jointly across every run, the seeds fixed: how sure the
+    mean of *these* seeds is on these episodes. It says nothing of seeds not run; with two or three
+    seeds no interval over seeds is worth printing, so ``per_seed`` shows their spread instead."""
     if not pairs:
         raise ValueError("no pairs to pool")
     keys = [r.key for r in pairs[0][0]]
@@ -124,34 +124,37 @@ def pooled_paired_difference(pairs: list[tuple[list, dict | None, list, dict | N
         sa, sb = summarize(a, ref_a), summarize(b, ref_b)
         ra, rb = _resampled_metrics(_arrays(a, ref_a), idx), _resampled_metrics(_arrays(b, ref_b), idx)
         for k in CI_METRICS:
-            point[k].append(None if sa[k] is None or sb[k] is None else sb[k] - sa[k])
+            point[k].append(None if sa[k] is None or sb[k] is None else float(sb[k] - sa[k]))
             diffs[k].append(rb[k] - ra[k])
-    draw = np.random.default_rng(seed + 1).integers(0, len(pairs), size=(resamples, len(pairs)))
     out = {}
     for k in CI_METRICS:
         if any(x is None for x in point[k]):
-            out[k] = {"diff": None, "episodes": None, "seeds": None}
+            out[k] = {"diff": None, "per_seed": point[k], "low": None, "high": None}
             continue
-        per_seed = np.stack(diffs[k])                                       # (seeds, resamples)
-        cols = np.arange(resamples)[:, None]
-        out[k] = {"diff": float(np.mean(point[k])), "episodes": _percentile(per_seed.mean(0), level),
-                  "seeds": _percentile(per_seed[draw, cols].mean(1), level)}
+        iv = _percentile(np.stack(diffs[k]).mean(0), level)
+        out[k] = {"diff": float(np.mean(point[k])), "per_seed": point[k],
+                  "low": iv[0] if iv else None, "high": iv[1] if iv else None}
     return out
 
 
 def pooled_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], study: dict) -> list[str]:
-    """One row per (preset, dataset) and set: the pairs of that preset and dataset that have run,
-    pooled over seeds (only where at least two seeds have)."""
-    spec = {r["name"]: (r["preset"], r["data"]) for r in study["runs"]}
-    by_data: dict = {}
+    """One row per (preset, dataset, schedule) and set: the pairs of it that have run, pooled over
+    their seeds (only where at least two different seeds have). The last column says whether
+    every run of the row trained on one collection of the dataset (its ``data_sha256``): a
+    dataset collected again on another CPU holds other samples."""
+    spec = {r["name"]: (r["preset"], r["data"], r.get("schedule", study["schedule"])) for r in study["runs"]}
+    seed_of = {r["name"]: r["seed"] for r in study["runs"]}
+    groups: dict = {}
     for a, b in pairs:
         if a in results and b in results:
-            by_data.setdefault(spec[b], []).append((a, b))
+            groups.setdefault(spec[b], []).append((a, b))
     rows = ["| B - A, mean over seeds | data | set | seeds | SR | CPM | NT (s) | normalised reward | "
-            "norm., seeds resampled too |", "|---|---|---|---|---|---|---|---|---|"]
-    for (preset, data), group in by_data.items():
-        if len(group) < 2:
+            "norm., each seed | one collection of the data |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for (preset, data, _), group in groups.items():
+        if len({seed_of[b] for _, b in group}) < 2:
             continue
+        digests = {results[n].get("data_sha256") for pair in group for n in pair}
+        same = "unknown (not all recorded)" if None in digests else ("yes" if len(digests) == 1 else "**no**")
         for s in sets:
             runs = []
             for a, b in group:
@@ -162,12 +165,11 @@ def pooled_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], st
             cells = []
             for key, _, fmt in METRICS:
                 x = d[key]
-                cells.append("-" if x["diff"] is None else fmt_interval(
-                    {"mean": x["diff"], "low": x["episodes"][0], "high": x["episodes"][1]}, "{:+" + fmt[2:]))
-            nr = d["normalized_reward"]
-            seeds_iv = "-" if nr["diff"] is None else f"[{nr['seeds'][0]:+.3f}, {nr['seeds'][1]:+.3f}]"
-            name = f"{preset} - {spec[group[0][0]][0]}"
-            rows.append(f"| {name} | {data} | {s} | {len(group)} | " + " | ".join(cells) + f" | {seeds_iv} |")
+                cells.append(fmt_interval({"mean": x["diff"], "low": x["low"], "high": x["high"]}, "{:+" + fmt[2:]))
+            each = ", ".join("-" if v is None else f"{v:+.3f}" for v in d["normalized_reward"]["per_seed"])
+            seeds = ", ".join(str(seed_of[b]) for _, b in group)
+            rows.append(f"| {preset} - {spec[group[0][0]][0]} | {data} | {s} | {seeds} | " + " | ".join(cells)
+                        + f" | {each} | {same} |")
     return rows if len(rows) > 2 else []
 
 
@@ -246,8 +248,9 @@ def section() -> str:
         "### Every run, on the test sets\n", "\n".join(run_rows(study, results, sets)), "",
         "### Base vs Ratatouille, paired on the same episodes\n",
         "\n".join(paired_rows(results, pairs, sets)), "",
-        *(["Pooled over seeds (each seed's pair on the same episodes; the interval beside each mean "
-           "resamples episodes with the seeds fixed, the last column also draws the seeds):\n",
+        *(["Pooled over seeds: the mean of the seeds' paired differences on the same episodes. Its "
+           "interval resamples the episodes with these seeds fixed, so it does not cover what another "
+           "seed would do; the seeds' own differences are beside it.\n",
            "\n".join(pooled), ""] if (pooled := pooled_rows(results, pairs + shipped_pairs, sets, study)) else []),
         "The shipped recipe (`paper_weight_decay`: Ratatouille at the paper's weight decay) against "
         "Base, on the same data and seed:\n",

@@ -7,9 +7,9 @@ evaluate the exported policy on the evaluation suite and write
 ``experiments/results/<run>.json``. A run whose result file exists is skipped, so
 the study can span several sittings; ``--commit`` commits each result as it
 lands. Expert references (for the normalised reward) are cached in
-``experiments/cache``, one section per CPU model, so every sitting on one kind of CPU normalises
-against the same numbers (the expert differs in its last bits across CPUs; a result records the
-CPU that scored it).
+``experiments/cache``, one section per machine fingerprint (CPU model and SIMD features), so every
+sitting on one kind of CPU normalises against the same numbers (the expert differs in its last
+bits across CPUs; a result records the fingerprint of the machine that scored it).
 
     python experiments/run_study.py [--only NAME ...] [--max-runs N] [--workers 2] [--commit]
     python experiments/run_study.py --list
@@ -153,7 +153,7 @@ def ensure_dataset(name: str, spec: dict, workers: int, commit: bool) -> Path:
     from ratatouille.sim.evaluate import reference_fingerprint
 
     stats.update(spec=spec, collect_s=time.perf_counter() - t0, out=str(path.relative_to(ROOT)),
-                 data_sha256=dataset_sha256(path), cpu=reference_fingerprint()["cpu"])
+                 data_sha256=dataset_sha256(path), fingerprint=reference_fingerprint())
     print(f"[study] {name}: {stats['kept']}/{stats['episodes']} episodes, {stats['samples']} samples, "
           f"expert share {stats['expert_share']:.1%}", flush=True)
     if first is not None:
@@ -173,7 +173,7 @@ def recollection_record(first: dict, again: dict) -> dict:
     ``same_samples_as_first`` compares the datasets' digests; a first record from before digests
     were kept can only show a difference (other sample counts: False), never sameness (None)."""
     keys = ("episodes", "kept", "samples", "expert_steps", "expert_share", "outcomes", "collect_s",
-            "data_sha256", "cpu")
+            "data_sha256", "fingerprint")
     entry = {k: again[k] for k in keys if k in again}
     if first.get("data_sha256") and again.get("data_sha256"):
         same = first["data_sha256"] == again["data_sha256"]
@@ -255,10 +255,11 @@ def start_training(run: dict, schedule: str, data: Path, threads: int) -> subpro
     return subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, env=env)
 
 
-def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int, data: Path | None = None) -> dict:
+def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int, data_sha256: str | None = None) -> dict:
     """Version 2: ``ratatouille eval --json`` on every evaluation set (intervals, per-episode rows).
-    The result names the dataset it trained on by digest (``data_sha256``) and the CPU that scored
-    it (the expert references it is normalised by are that CPU's)."""
+    The result names the dataset it trained on by digest (``data_sha256``, taken when its training
+    started) and the machine that scored it (``fingerprint``: the expert references it is
+    normalised by are that machine's)."""
     from ratatouille.sim.evaluate import reference_fingerprint
 
     checkpoint = out / "policy.pt"
@@ -277,9 +278,9 @@ def evaluate_run_v2(run: dict, out: Path, sets: list[str], workers: int, data: P
         evals[name]["per_episode"] = str(dest.relative_to(ROOT))
     summary = json.loads((out / "summary.json").read_text())
     doc = {"run": run, "train": summary, "eval_s": time.perf_counter() - t0, "evals": evals,
-           "checkpoint": str(checkpoint.relative_to(ROOT)), "cpu": reference_fingerprint()["cpu"]}
-    if data is not None:
-        doc["data_sha256"] = dataset_sha256(data)
+           "checkpoint": str(checkpoint.relative_to(ROOT)), "fingerprint": reference_fingerprint()}
+    if data_sha256 is not None:
+        doc["data_sha256"] = data_sha256
     return doc
 
 
@@ -308,16 +309,17 @@ def main_v2(study: dict, runs: list[dict], args) -> int:
         for run in batch:
             ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
         warm_validation_reference(study, batch, args.workers)
-        procs = []
+        procs, digests = [], {}
         for run in batch:
             data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
+            digests[run["name"]] = dataset_sha256(data)
             procs.append((run, start_training(run, study["schedule"], data, args.threads)))
         for run, proc in procs:
             if proc.wait() != 0:
                 raise SystemExit(f"[study] training {run['name']} failed (see {WORK / run['name'] / 'train.log'})")
         for run, _ in procs:
             out = WORK / run["name"]
-            doc = evaluate_run_v2(run, out, sets, args.workers, dataset_path(run["data"]))
+            doc = evaluate_run_v2(run, out, sets, args.workers, digests[run["name"]])
             keep_curves(run["name"], out)
             write_result(RESULTS / f"{run['name']}.json", doc, args.commit, f"study v2: {run['name']} result")
             line = "; ".join(f"{n}: SR {e['success_rate']:.3f} CPM {e['collisions_per_meter']:.4f} "

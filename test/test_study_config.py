@@ -180,22 +180,39 @@ def test_pooling_one_pair_over_seeds_is_that_pairs_paired_difference():
     one = paired_difference(a, b, ref_a, ref_b)
     pooled = report_v2.pooled_paired_difference([(a, ref_a, list(reversed(b)), ref_b)])  # order must not matter
     for k in ("success_rate", "collisions_per_meter", "normalized_reward"):
-        assert pooled[k]["diff"] == pytest.approx(one[k]["diff"])
-        assert pooled[k]["episodes"] == pytest.approx((one[k]["low"], one[k]["high"]))
-        assert pooled[k]["seeds"] == pytest.approx(pooled[k]["episodes"])   # one seed: nothing to draw
+        assert pooled[k]["diff"] == pytest.approx(one[k]["diff"]) and pooled[k]["per_seed"] == [pooled[k]["diff"]]
+        assert (pooled[k]["low"], pooled[k]["high"]) == pytest.approx((one[k]["low"], one[k]["high"]))
 
 
-def test_pooling_averages_the_seeds_and_the_seed_draw_widens_the_interval():
+def test_pooling_is_the_mean_of_the_seeds_and_its_interval_the_bootstrap_of_that_mean():
+    import numpy as np
     import report_v2
-    from ratatouille.sim.metrics import paired_difference
+    from ratatouille.sim.metrics import paired_difference, summarize
 
     pairs = [(*_episodes(10 + s), *_episodes(20 + s)) for s in range(3)]
-    pooled = report_v2.pooled_paired_difference(pairs)
-    each = [paired_difference(a, b, ra, rb)["success_rate"]["diff"] for a, ra, b, rb in pairs]
-    assert pooled["success_rate"]["diff"] == pytest.approx(sum(each) / 3)
-    lo_e, hi_e = pooled["normalized_reward"]["episodes"]
-    lo_s, hi_s = pooled["normalized_reward"]["seeds"]
-    assert hi_s - lo_s > hi_e - lo_e
+    pooled = report_v2.pooled_paired_difference(pairs, resamples=500, seed=3)
+    each = [paired_difference(a, b, ra, rb)["normalized_reward"]["diff"] for a, ra, b, rb in pairs]
+    assert pooled["normalized_reward"]["per_seed"] == pytest.approx(each)
+    assert pooled["normalized_reward"]["diff"] == pytest.approx(sum(each) / 3)
+    # the reference computation: one episode draw shared by every run, summarize() on each resample
+    rng = np.random.default_rng(3)
+    means = []
+    for row in rng.integers(0, 40, size=(500, 40)):
+        d = [summarize([b[i] for i in row], rb)["normalized_reward"] - summarize([a[i] for i in row], ra)["normalized_reward"]
+             for a, ra, b, rb in pairs]
+        means.append(np.mean(d))
+    assert (pooled["normalized_reward"]["low"], pooled["normalized_reward"]["high"]) == \
+        pytest.approx(tuple(np.percentile(means, [2.5, 97.5])))
     other = _episodes(3, n=39)
     with pytest.raises(ValueError, match="same episodes"):
         report_v2.pooled_paired_difference([pairs[0], (*other, *other)])
+
+
+def test_a_metric_undefined_for_one_seed_is_undefined_pooled():
+    import report_v2
+
+    a, ref = _episodes(5)
+    never = [type(r)(**{**r.__dict__, "outcome": "timeout"}) for r in a]     # no goal: NT undefined
+    pooled = report_v2.pooled_paired_difference([(a, ref, a, ref), (a, ref, never, ref)])
+    assert pooled["navigation_time"]["diff"] is None and pooled["navigation_time"]["per_seed"][0] == 0.0
+    assert pooled["success_rate"]["diff"] < 0
