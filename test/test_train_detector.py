@@ -30,7 +30,9 @@ def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path, monk
 
     scans = write_scan_dir(tmp_path / "scans", names=("a", "b", "c"))
     out = tmp_path / "det"
-    init = REPO_ROOT / "models" / "yolox_nano_person.pth"
+    init = tmp_path / "weights" / "start.pth"            # inside tmp_path: a leaked path would show below
+    init.parent.mkdir()
+    init.write_bytes((REPO_ROOT / "models" / "yolox_nano_person.pth").read_bytes())
     monkeypatch.chdir(scans)
     code = main(["train-detector", "--out", str(out), "--frames", "6", "--val-frames", "3", "--steps", "4",
                  "--batch", "2", "--eval-every", "2", "--no-progress", "--threads", "1", "--world", "realistic",
@@ -41,7 +43,7 @@ def test_train_detector_on_realistic_worlds_with_real_backgrounds(tmp_path, monk
     train = meta["train"]
     assert train["background_scans"] == ["a", "b"] and train["held_out_scans"] == ["c"]
     # folders and files by name, never by their path on the training machine; the init by its digest
-    assert train["backgrounds"] == "scans" and train["init"] == "yolox_nano_person.pth"
+    assert train["backgrounds"] == "scans" and train["init"] == "start.pth"
     assert train["init_sha256"] == file_sha256(init) and str(tmp_path) not in json.dumps(meta)
     assert 0.05 <= meta["threshold"] <= 0.95
     choice = train["threshold_choice"]

@@ -21,6 +21,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import time
 from dataclasses import asdict
 from pathlib import Path
@@ -272,9 +273,9 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
             "input": {"height": 128, "width": cfg.width, "train_crop": cfg.crop},
             "threshold": threshold["threshold"],
             # the scans' folder and the starting weights by name only (a path on the training machine means
-            # nothing on the robot; resolved, so "." names the folder); the scans are listed by name below and
-            # the starting weights are identified by their SHA-256
-            "train": {**asdict(cfg), "backgrounds": Path(cfg.backgrounds).resolve().name if cfg.backgrounds else "",
+            # nothing on the robot; made absolute first, so "." names the folder, without following links);
+            # the scans are listed by name below and the starting weights are identified by their SHA-256
+            "train": {**asdict(cfg), "backgrounds": Path(os.path.abspath(cfg.backgrounds)).name if cfg.backgrounds else "",
                       "init": Path(cfg.init).name if cfg.init else "", "init_sha256": init_sha256, "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
                       "train_people": n_people, "validation": evals, "threshold_choice": threshold,
                       "background_scans": [s.name for s in bg_train], "held_out_scans": [s.name for s in bg_val],
