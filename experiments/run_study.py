@@ -309,10 +309,12 @@ def main_v2(study: dict, runs: list[dict], args) -> int:
         for run in batch:
             ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
         warm_validation_reference(study, batch, args.workers)
-        procs, digests = [], {}
+        procs, digests, digest_of = [], {}, {}
         for run in batch:
             data = ensure_dataset(run["data"], study["datasets"][run["data"]], args.workers, args.commit)
-            digests[run["name"]] = dataset_sha256(data)
+            if data not in digest_of:          # two runs of one batch often share a dataset: hash it once
+                digest_of[data] = dataset_sha256(data)
+            digests[run["name"]] = digest_of[data]
             procs.append((run, start_training(run, study["schedule"], data, args.threads)))
         for run, proc in procs:
             if proc.wait() != 0:

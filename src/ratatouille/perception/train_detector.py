@@ -275,8 +275,10 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
             # the scans' folder and the starting weights by name only (a path on the training machine means
             # nothing on the robot; made absolute first, so "." names the folder, without following links);
             # the scans are listed by name below and the starting weights are identified by their SHA-256
-            "train": {**asdict(cfg), "backgrounds": Path(os.path.abspath(cfg.backgrounds)).name if cfg.backgrounds else "",
-                      "init": Path(cfg.init).name if cfg.init else "", "init_sha256": init_sha256, "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
+            "train": {**asdict(cfg),
+                      "backgrounds": Path(os.path.abspath(cfg.backgrounds)).name if cfg.backgrounds else "",
+                      "init": Path(cfg.init).name if cfg.init else "", "init_sha256": init_sha256,
+                      "wall_s": round(train_s, 1), "data_s": round(t_data, 1),
                       "train_people": n_people, "validation": evals, "threshold_choice": threshold,
                       "background_scans": [s.name for s in bg_train], "held_out_scans": [s.name for s in bg_val],
                       "hard_negatives_mined": mined}}
