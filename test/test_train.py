@@ -72,6 +72,23 @@ def test_training_run_writes_everything_and_reduces_loss(dataset, tmp_path):
         assert torch.equal(v, ckpt["best_state_dict"][k])
     scores = [float(r.split(",")[2]) for r in rows]
     assert summary["best_score"] == max(scores) and max(scores) > scores[0]
+    # Both policy files' ONNX exports are theirs: the hash they carry and the outputs they give.
+    for name in ("best", "policy"):
+        assert_export_is_the_files(tmp_path / f"{name}.pt")
+
+
+def assert_export_is_the_files(checkpoint):
+    """The ONNX export beside ``checkpoint`` is bound to it (load_inference checks the hash it
+    carries) and computes what the file's network computes."""
+    import numpy as np
+    from ratatouille.policy.inference import TorchInference, load_inference
+    from synthetic import random_state
+
+    session = load_inference(checkpoint, "onnxruntime")
+    reference = TorchInference(load_policy(checkpoint))
+    for seed in range(3):
+        state = random_state(np.random.default_rng(seed), 3 + seed)
+        np.testing.assert_allclose(session.infer(state)[1], reference.infer(state)[1], atol=1e-4)
 
 
 def test_resume_continues_bit_identically(dataset, tmp_path):
@@ -81,6 +98,7 @@ def test_resume_continues_bit_identically(dataset, tmp_path):
     assert not (tmp_path / "resumed" / "policy.pt").exists()
     assert read_checkpoint(tmp_path / "resumed" / "last.pt")["step"] == 13
     train(cfg, dataset, tmp_path / "resumed", progress=False)
+    assert_export_is_the_files(tmp_path / "resumed" / "best.pt")
     a, b = (read_checkpoint(tmp_path / d / "last.pt") for d in ("straight", "resumed"))
     for k in a["state_dict"]:
         assert torch.equal(a["state_dict"][k], b["state_dict"][k]), k

@@ -37,6 +37,7 @@ def dataset(tmp_path_factory):
 def light_files(monkeypatch):
     """Policy files without their ONNX export, and no plot (both tested where they live)."""
     monkeypatch.setattr(train_mod, "save_policy", partial(save_policy, onnx=False))
+    monkeypatch.setattr(train_mod, "write_export", lambda checkpoint, policy: None)
     monkeypatch.setattr("ratatouille.learn.curves.plot_training_curves", lambda run_dir: None)
 
 

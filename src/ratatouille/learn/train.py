@@ -9,7 +9,10 @@ each rank takes its slice of every global batch; rank 0 writes files).
 Files written to ``out_dir``:
 
 * ``last.pt``: resumable training checkpoint (weights, optimiser, RNG, step, best)
-* ``best.pt``: policy file of the best evaluation so far (what gets shipped)
+* ``best.pt``: policy file of the best evaluation so far (what gets shipped); its ONNX export
+  ``best.onnx`` is brought up to date with each training checkpoint and at the end, not at every
+  new best (an export costs ~0.4 s; a stale export carries the old file's hash, so the policy
+  node refuses it rather than running other weights)
 * ``policy.pt``: policy file written at the end (= best weights)
 * ``train.csv``, ``eval.csv``: curves; ``curves.png``: their plot
 * ``config.json``: the TrainConfig
@@ -34,8 +37,9 @@ from tqdm import tqdm
 
 from .dataset import BevImages, DemoDataset
 from .perturbation import periodic_perturbation
-from ratatouille.policy import RatatouillePolicy
+from ratatouille.policy import RatatouillePolicy, load_policy
 from ratatouille.policy.checkpoint import build_from_payload, policy_payload, read_checkpoint, save_policy
+from ratatouille.policy.onnx_export import write_export      # imports onnx itself only when it exports
 from .config import TrainConfig
 from ratatouille.core.state import StateBatch
 
@@ -298,6 +302,24 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         torch.save(payload, tmp)
         tmp.replace(last)
 
+    # best.pt rewritten since best.onnx was last exported (after a resume: perhaps, by a sitting
+    # that stopped between a new best and its checkpoint)
+    best_export_due = resume and (out / "best.pt").exists()
+
+    def best_policy() -> RatatouillePolicy:
+        """A CPU copy of the network with the best weights, for the files (the live one trains on)."""
+        kept = copy.deepcopy(policy).cpu()
+        kept.load_state_dict(best_state)
+        return kept
+
+    def export_best() -> None:
+        nonlocal best_export_due
+        if dinfo.main and best_export_due:
+            # Exported from the file itself, so the export's hash and weights are the file's even
+            # when a lost sitting wrote best.pt after the checkpoint this one resumed from.
+            write_export(out / "best.pt", load_policy(out / "best.pt"))
+            best_export_due = False
+
     def evaluate() -> tuple[float, dict]:
         val = validation_loss(policy, val_data, bev=val_bev)
         if cfg.best_metric == "closed_loop":
@@ -350,7 +372,9 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
                 best_score, best_state, event = score, copy.deepcopy(policy.state_dict()), "best"
                 best_step = step
                 if dinfo.main:
-                    save_policy(out / "best.pt", policy, {"preset": cfg.preset, "step": step, **metrics})
+                    save_policy(out / "best.pt", best_policy(), {"preset": cfg.preset, "step": step, **metrics},
+                                onnx=False)
+                    best_export_due = True
             if cfg.perturb and step % cfg.perturb_period == 0 and step < cfg.steps:
                 reset = cfg.reset_to_best and best_step > 0      # nothing to restore before a best
                 alpha = periodic_perturbation(
@@ -370,6 +394,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
                 _write_csv(out / "train.csv", TRAIN_HEADER, rows)
                 rows = []
             save_training_checkpoint()
+            export_best()
         bar.update(1)
     bar.close()
 
@@ -380,8 +405,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
     if elapsed_partial:
         summary["elapsed_partial"] = True
     if dinfo.main and step >= cfg.steps:
-        final = copy.deepcopy(policy)
-        final.load_state_dict(best_state)
+        final = best_policy()
         save_policy(out / "policy.pt", final, {"preset": cfg.preset, "step": step, "best_score": best_score,
                                                "best_step": best_step,
                                                "train_config": cfg.to_dict()})
