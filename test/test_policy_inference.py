@@ -115,3 +115,25 @@ def test_corrupt_onnx_file_is_refused(tmp_path):
 def test_unknown_backend_is_refused():
     with pytest.raises(ValueError, match="backend must be one of"):
         load_inference(ROOT / SHIPPED_POLICY, "tensorrt")
+
+
+def test_an_export_refuses_a_file_rewritten_while_it_was_read(tmp_path, monkeypatch):
+    """A trainer may rewrite best.pt while `ratatouille export-onnx` reads it: the export must not
+    carry one file's hash and the other's weights."""
+    import ratatouille.policy.inference as inference
+
+    path = save_policy(tmp_path / "best.pt", fresh(seed=1), onnx=False)
+    real_load = inference.load_policy
+
+    def load_then_rewrite(checkpoint):
+        policy = real_load(checkpoint)
+        save_policy(checkpoint, fresh(seed=2), onnx=False)      # the trainer's next best
+        return policy
+
+    monkeypatch.setattr(inference, "load_policy", load_then_rewrite)
+    with pytest.raises(CheckpointError, match="changed while it was being exported"):
+        write_onnx(path)
+    assert not onnx_path_for(path).exists() and not list(tmp_path.glob("*.tmp"))
+    monkeypatch.setattr(inference, "load_policy", real_load)
+    write_onnx(path)                                 # a quiet file exports, bound to itself
+    assert load_inference(path, "onnxruntime").checkpoint_sha256 == file_sha256(path)

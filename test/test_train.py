@@ -97,6 +97,8 @@ def test_resume_continues_bit_identically(dataset, tmp_path):
     train(cfg, dataset, tmp_path / "resumed", progress=False, stop_at_step=13)
     assert not (tmp_path / "resumed" / "policy.pt").exists()
     assert read_checkpoint(tmp_path / "resumed" / "last.pt")["step"] == 13
+    # As if the sitting had stopped between a new best and its export: the resumed one exports it.
+    (tmp_path / "resumed" / "best.onnx").unlink()
     train(cfg, dataset, tmp_path / "resumed", progress=False)
     assert_export_is_the_files(tmp_path / "resumed" / "best.pt")
     a, b = (read_checkpoint(tmp_path / d / "last.pt") for d in ("straight", "resumed"))
@@ -105,6 +107,27 @@ def test_resume_continues_bit_identically(dataset, tmp_path):
     for k in a["best_state_dict"]:
         assert torch.equal(a["best_state_dict"][k], b["best_state_dict"][k]), k
     assert (tmp_path / "straight" / "eval.csv").read_text() == (tmp_path / "resumed" / "eval.csv").read_text()
+    # A finished run started again trains no step, and still leaves best.pt's export current.
+    (tmp_path / "straight" / "best.onnx").unlink()
+    assert train(cfg, dataset, tmp_path / "straight", progress=False)["steps"] == 24
+    assert_export_is_the_files(tmp_path / "straight" / "best.pt")
+
+
+def test_a_resumed_sitting_exports_best_without_moving_the_global_rng(dataset, tmp_path):
+    """Only step 1 is a best (a constant score), so the straight run exports best.pt once, at
+    step 4; the resumed sitting exports it again at step 8 (it cannot know the export is current),
+    and that must leave torch's global RNG, which the checkpoint carries, as the straight run's."""
+    cfg = make_config("ratatouille", "smoke", batch_size=16, steps=12, checkpoint_every=4,
+                      best_metric="closed_loop", val_scenarios="validation")
+    constant = lambda policy: {"score": 0.0}     # noqa: E731
+    train(cfg, dataset, tmp_path / "straight", progress=False, evaluator=constant)
+    train(cfg, dataset, tmp_path / "resumed", progress=False, evaluator=constant, stop_at_step=6)
+    (tmp_path / "resumed" / "best.onnx").unlink()
+    train(cfg, dataset, tmp_path / "resumed", progress=False, evaluator=constant)
+    assert_export_is_the_files(tmp_path / "resumed" / "best.pt")
+    a, b = (read_checkpoint(tmp_path / d / "last.pt") for d in ("straight", "resumed"))
+    assert a["best_step"] == b["best_step"] == 1
+    assert torch.equal(a["torch_rng"], b["torch_rng"])
 
 
 def test_resume_refuses_a_different_config(dataset, tmp_path):

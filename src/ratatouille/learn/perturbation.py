@@ -23,8 +23,10 @@ def perturbation_alpha(step: int, alpha: float, decay: float, decay_start: int, 
 
 
 def fresh_network(config: PolicyConfig, seed: int) -> RatatouillePolicy:
-    """A newly initialised network from its own seeded generator (global RNG untouched)."""
-    return RatatouillePolicy(config, torch.Generator().manual_seed(seed))
+    """A newly initialised network from its own seeded generator (global RNG untouched: the
+    layers' default initialisation draws from it before the generator's values replace them)."""
+    with torch.random.fork_rng(devices=[]):
+        return RatatouillePolicy(config, torch.Generator().manual_seed(seed))
 
 
 @torch.no_grad()

@@ -316,8 +316,11 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
         nonlocal best_export_due
         if dinfo.main and best_export_due:
             # Exported from the file itself, so the export's hash and weights are the file's even
-            # when a lost sitting wrote best.pt after the checkpoint this one resumed from.
-            write_export(out / "best.pt", load_policy(out / "best.pt"))
+            # when a lost sitting wrote best.pt after the checkpoint this one resumed from. Building
+            # the network draws from torch's global RNG; the fork keeps a resumed run's RNG state
+            # the same as a straight run's.
+            with torch.random.fork_rng(devices=[]):
+                write_export(out / "best.pt", load_policy(out / "best.pt"))
             best_export_due = False
 
     def evaluate() -> tuple[float, dict]:
@@ -397,6 +400,7 @@ def train(cfg: TrainConfig, data_path: str | Path, out_dir: str | Path, resume: 
             export_best()
         bar.update(1)
     bar.close()
+    export_best()     # a sitting resumed at its last step runs no loop (and no checkpoint) at all
 
     # ---- export -------------------------------------------------------------------------
     summary = {"preset": cfg.preset, "schedule": cfg.schedule, "steps": step, "best_score": best_score,

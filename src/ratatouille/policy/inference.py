@@ -89,8 +89,21 @@ def write_onnx(checkpoint: str | Path, out: str | Path | None = None,
                policy: RatatouillePolicy | None = None) -> Path:
     """Export the policy file ``checkpoint`` to ``out`` (default: beside it, ``.onnx``), atomically.
 
-    ``policy``: the network already loaded from that file (saves loading it again)."""
-    return write_export(checkpoint, policy if policy is not None else load_policy(checkpoint), out)
+    ``policy``: the network already loaded from that file (saves loading it again).
+
+    Raises
+    ------
+    CheckpointError
+        The file changed while it was being read (a trainer rewrote ``best.pt``): the export
+        would have carried one file's hash and another's weights.
+    """
+    if policy is not None:
+        return write_export(checkpoint, policy, out)
+    sha = file_sha256(checkpoint)
+    policy = load_policy(checkpoint)
+    if file_sha256(checkpoint) != sha:
+        raise CheckpointError(f"{checkpoint} changed while it was being exported; run the export again")
+    return write_export(checkpoint, policy, out, checkpoint_sha256=sha)
 
 
 @dataclass

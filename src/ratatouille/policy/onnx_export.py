@@ -14,6 +14,7 @@ checkpoint's SHA-256 in its metadata (:data:`SHA_KEY`).
 from __future__ import annotations
 
 import io
+import os
 import warnings
 from pathlib import Path
 
@@ -88,10 +89,14 @@ def export_onnx(policy: RatatouillePolicy, checkpoint_sha256: str = "") -> bytes
     return model.SerializeToString()
 
 
-def write_export(checkpoint: str | Path, policy: RatatouillePolicy, out: str | Path | None = None) -> Path:
-    """Export ``policy``, the network of the file ``checkpoint``, beside it (or to ``out``), atomically."""
+def write_export(checkpoint: str | Path, policy: RatatouillePolicy, out: str | Path | None = None,
+                 checkpoint_sha256: str | None = None) -> Path:
+    """Export ``policy``, the network of the file ``checkpoint``, beside it (or to ``out``), atomically.
+
+    ``checkpoint_sha256``: the file's hash as it was when ``policy`` was read from it (default:
+    hashed now)."""
     out = Path(out) if out else onnx_path_for(checkpoint)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_bytes(export_onnx(policy, file_sha256(checkpoint)))
+    tmp = out.with_name(f"{out.name}.{os.getpid()}.tmp")     # two writers never share one
+    tmp.write_bytes(export_onnx(policy, checkpoint_sha256 or file_sha256(checkpoint)))
     tmp.replace(out)
     return out
