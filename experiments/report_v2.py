@@ -2,8 +2,9 @@
 
 Every figure comes from experiments/results/v2/*.json (written by ``run_study.py --study v2``)
 and the per-episode files under experiments/results/v2/evals/: test-set scores with 95 %
-percentile-bootstrap intervals, and paired Base-vs-Ratatouille differences on the same
-episodes (``ratatouille compare``'s computation). ``experiments/report.py`` puts the section at
+percentile-bootstrap intervals, and paired differences on the same episodes (``ratatouille
+compare``'s computation): Base against Ratatouille, each ingredient and variant against
+Ratatouille, and Ratatouille on other data against it on the first dataset. ``experiments/report.py`` puts the section at
 the top of docs/results.md; ``python experiments/report_v2.py`` prints it.
 """
 
@@ -80,12 +81,41 @@ def base_pairs(study: dict, preset: str) -> list[tuple[str, str]]:
     return [(bases[key(r)], r["name"]) for r in study["runs"] if r["preset"] == preset and key(r) in bases]
 
 
-def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) -> list[str]:
-    rows = ["| B - A | set | episodes | SR | CPM | NT (s) | normalised reward | norm. interval excludes 0 |",
-            "|---|---|---|---|---|---|---|---|"]
+def ratatouille_pairs(study: dict) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
+    """(Ratatouille, run) pairs of the study's order: each ablation or variant (any preset but
+    ``ratatouille``, ``base`` and ``scand``) against the ``ratatouille`` run of its data, seed and
+    schedule; and each ``ratatouille`` run on another dataset against the one on the study's
+    first dataset with its seed and schedule (the data-regime comparison)."""
+    def sched(r):
+        return r.get("schedule", study["schedule"])
+
+    first_data = next(iter(study["datasets"]))
+    rat = {}
+    for r in study["runs"]:
+        if r["preset"] == "ratatouille":
+            rat.setdefault((r["data"], r["seed"], sched(r)), r["name"])
+    ablations = [(rat[(r["data"], r["seed"], sched(r))], r["name"]) for r in study["runs"]
+                 if r["preset"] not in ("ratatouille", "base", "scand") and (r["data"], r["seed"], sched(r)) in rat]
+    regimes = [(rat[(first_data, r["seed"], sched(r))], r["name"]) for r in study["runs"]
+               if r["preset"] == "ratatouille" and r["data"] != first_data and (first_data, r["seed"], sched(r)) in rat]
+    return ablations, regimes
+
+
+def one_collection(results: dict, names) -> str:
+    """Whether the runs ``names`` trained on one collection of their dataset (``data_sha256``)."""
+    digests = {results[n].get("data_sha256") for n in names}
+    return "unknown (not all recorded)" if None in digests else ("yes" if len(digests) == 1 else "**no**")
+
+
+def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], collection: bool = False) -> list[str]:
+    """B - A on the same episodes, a row per pair and set (``collection``: and whether A and B
+    trained on one collection of the data; a dataset collected again on another CPU differs)."""
+    extra = " one collection of the data |" if collection else ""
+    rows = ["| B - A | set | episodes | SR | CPM | NT (s) | normalised reward | norm. interval excludes 0 |" + extra,
+            "|---|---|---|---|---|---|---|---|" + ("---|" if collection else "")]
     for a, b in pairs:
         if a not in results or b not in results:
-            rows.append(f"| {b} - {a} | | not run yet | | | | | |")
+            rows.append(f"| {b} - {a} | | not run yet | | | | | |" + (" |" if collection else ""))
             continue
         for s in sets:
             ra, ref_a = episodes_of(results[a]["evals"][s]["per_episode"])
@@ -97,7 +127,8 @@ def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str]) ->
                 cells.append("-" if x["diff"] is None else fmt_interval(
                     {"mean": x["diff"], "low": x["low"], "high": x["high"]}, "{:+" + fmt[2:]))
             ex = d["normalized_reward"]["excludes_zero"]
-            rows.append(f"| {b} - {a} | {s} | {len(ra)} | " + " | ".join(cells) + f" | {'yes' if ex else 'no'} |")
+            rows.append(f"| {b} - {a} | {s} | {len(ra)} | " + " | ".join(cells) + f" | {'yes' if ex else 'no'} |"
+                        + (f" {one_collection(results, (a, b))} |" if collection else ""))
     return rows
 
 
@@ -153,8 +184,7 @@ def pooled_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], st
     for (preset, data, _), group in groups.items():
         if len({seed_of[b] for _, b in group}) < 2:
             continue
-        digests = {results[n].get("data_sha256") for pair in group for n in pair}
-        same = "unknown (not all recorded)" if None in digests else ("yes" if len(digests) == 1 else "**no**")
+        same = one_collection(results, [n for pair in group for n in pair])
         for s in sets:
             runs = []
             for a, b in group:
@@ -234,6 +264,7 @@ def section() -> str:
     # The shipped recipe (Ratatouille at the paper's weight decay) against Base, each pair on one
     # dataset and seed: the goal's "Ratatouille ahead of Base" for the recipe that ships.
     shipped_pairs = base_pairs(study, "paper_weight_decay")
+    ablations, regimes = ratatouille_pairs(study)
     parts = [
         "## At scale: 100k samples, `cpu_long` (study v2)\n",
         "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",
@@ -255,6 +286,13 @@ def section() -> str:
         "The shipped recipe (`paper_weight_decay`: Ratatouille at the paper's weight decay) against "
         "Base, on the same data and seed:\n",
         "\n".join(paired_rows(results, shipped_pairs, sets)), "",
+        "### Each ingredient and variant against Ratatouille, paired on the same episodes\n",
+        "Each run against the `ratatouille` run of its data, seed and schedule (one seed each unless "
+        "listed twice). The last column says whether the two trained on one collection of the data.\n",
+        "\n".join(paired_rows(results, ablations, sets, collection=True)), "",
+        "The data regime: Ratatouille on other data against Ratatouille on "
+        f"`{next(iter(study['datasets']))}`, same seed and schedule:\n",
+        "\n".join(paired_rows(results, regimes, sets, collection=True)), "",
         "### SCAND: the bird's-eye-view baseline (docs/scand.md)\n",
         "Seed 0 of each, the same data, schedule and test sets; SR with its 95 % interval.\n",
         "\n".join(scand_lines(results, sets)), "",
