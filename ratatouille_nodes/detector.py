@@ -92,7 +92,7 @@ class DetectorParams:
     model_name: str = ""
     channels: str = ""
     score_threshold: float = 0.4
-    nms_iou: float = 0.45
+    nms_iou: float = 0.45      # = ratatouille.perception.yolox.NMS_IOU (its owner; not imported: torch)
     backend: str = "onnxruntime"
     threads: int = 1
     sensor_rows: int = 128

@@ -216,3 +216,11 @@ def test_detector_without_an_onnx_export_for_its_sensor_refuses(tmp_path):
         assert "images from its export" in proc.log() and proc.alive(), proc.log()[-2000:]
     finally:
         proc.stop()
+
+
+def test_the_detector_nodes_nms_default_is_the_librarys():
+    """The node keeps a literal (importing the library's owner would load torch with the module)."""
+    from ratatouille.perception.yolox import NMS_IOU
+    from ratatouille_nodes.detector import DetectorParams
+
+    assert DetectorParams().nms_iou == NMS_IOU

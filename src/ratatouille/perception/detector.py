@@ -31,7 +31,7 @@ import torch
 
 from .ouster import OusterMetadata, PositionRule, Projection, box_position, range_image_to_metres
 from .preprocess import frame_to_tensor
-from .yolox import YOLOX, load_checkpoint, postprocess
+from .yolox import NMS_IOU, YOLOX, load_checkpoint, postprocess
 
 
 BACKENDS = ("onnxruntime", "torch")
@@ -150,7 +150,7 @@ class PersonDetector:
     """
 
     def __init__(self, model: YOLOX, channels: str = "reflec_range", person_class: int = 0,
-                 score_threshold: float = 0.3, nms_iou: float = 0.45, rule: PositionRule = PositionRule(),
+                 score_threshold: float = 0.3, nms_iou: float = NMS_IOU, rule: PositionRule = PositionRule(),
                  freeze: bool = True, backend: str = "onnxruntime", threads: int = 1,
                  source: str | Path | None = None):
         if backend not in BACKENDS:

@@ -36,7 +36,7 @@ from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
 from .synth_data import make_frames, make_realistic_frames, make_renderer, sensor_shares
 from .train_config import DetectorTrainConfig
-from .yolox import YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
+from .yolox import NMS_IOU, YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
 from .yolox.loading import load_yolox_state_dict
 from .yolox.loss import yolox_loss
 
@@ -123,7 +123,7 @@ def predict_frames(model: YOLOX, frames, channels: str, score_threshold: float =
     out = []
     for f in frames:
         x = torch.from_numpy(network_channels(reflec_to_u8(f.reflec), range_to_u8(f.range), channels)[None])
-        det = postprocess(model(x)[0].numpy(), score_threshold, 0.45, classes=(0,),
+        det = postprocess(model(x)[0].numpy(), score_threshold, NMS_IOU, classes=(0,),
                           image_size=(x.shape[3], x.shape[2]))
         out.append((det.boxes, det.scores))
     return out

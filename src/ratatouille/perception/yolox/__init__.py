@@ -3,7 +3,7 @@
 from .config import YOLOX_FAMILY, YoloxConfig, yolox_config
 from .loading import StateDictMismatch, load_yolox_state_dict, load_checkpoint, save_checkpoint
 from .model import YOLOX
-from .postprocess import Detections, postprocess
+from .postprocess import NMS_IOU, Detections, postprocess
 
 __all__ = ["YOLOX", "YOLOX_FAMILY", "YoloxConfig", "yolox_config", "StateDictMismatch",
-           "load_yolox_state_dict", "load_checkpoint", "save_checkpoint", "Detections", "postprocess"]
+           "load_yolox_state_dict", "load_checkpoint", "save_checkpoint", "Detections", "NMS_IOU", "postprocess"]

@@ -7,6 +7,10 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+#: IoU above which NMS suppresses the lower-scored of two boxes: YOLOX's own value. Raising it does
+#: not find the people of groups the shipped detector misses (experiments/detector_nms.py).
+NMS_IOU = 0.45
+
 
 @dataclass
 class Detections:
@@ -21,7 +25,7 @@ class Detections:
         return len(self.scores)
 
 
-def postprocess(pred: np.ndarray, score_threshold: float = 0.3, nms_iou: float = 0.45,
+def postprocess(pred: np.ndarray, score_threshold: float = 0.3, nms_iou: float = NMS_IOU,
                 classes: tuple | None = None, max_detections: int = 100,
                 image_size: tuple | None = None) -> Detections:
     """Decoded predictions of one image (N, 5 + C) -> detections after per-class NMS.
