@@ -64,8 +64,11 @@ runs:
   - {name: base_s2,            preset: base,            data: expert100k, seed: 2}
   - {name: no_flip_s0,         preset: no_flip,         data: expert100k, seed: 0}
   - {name: adam_s0,            preset: adam,            data: expert100k, seed: 0}
-  - {name: h1_s0,              preset: h1,              data: expert100k, seed: 0}
-  - {name: ratatouille_28k_s0, preset: ratatouille,     data: expert28k,  seed: 0}
+  # Seed 2, not 0: these pair with ratatouille_s2, the one Ratatouille run on the collection of
+  # expert100k they train on (runs/ was rebuilt on another CPU, whose collection holds other
+  # samples: discussion_v2.md, "The third seed"); no_flip_s0 and adam_s0 had started before.
+  - {name: h1_s2,              preset: h1,              data: expert100k, seed: 2}
+  - {name: ratatouille_28k_s2, preset: ratatouille,     data: expert28k,  seed: 2}
   - {name: ratatouille_mix_s0, preset: ratatouille,     data: mix100k,    seed: 0}
   # The two data fixes together: the mix's path-following data (ratatouille_mix_s0's SR) with the
   # roomier expert's clearance (paper_wd_m16_s0's normalised reward), on the shipped recipe.
