@@ -5,16 +5,21 @@ every counted person is put in one class:
 
 * ``found``: a detection at or above the threshold matches them (IoU >= 0.5; greedy, as the
   recall figure);
-* ``below_threshold``: the only detections with IoU >= 0.5 score under the threshold;
-* ``mislocalised``: a detection at or above the threshold overlaps them (IoU 0.1-0.5) but no
-  box matches;
-* ``unseen``: nothing overlaps them at 0.01 or more.
+* ``taken_by_another``: a detection at or above the threshold has IoU >= 0.5 with them, but the
+  greedy matching gave it to another box it overlaps more (one box for two people);
+* ``below_threshold``: otherwise, a detection with IoU >= 0.5 scores under the threshold;
+* ``mislocalised``: otherwise, a detection at or above the threshold overlaps them by IoU
+  0.1-0.5;
+* ``unseen``: none of these (no detection of 0.01 or more with IoU >= 0.5, and none at the
+  threshold with IoU >= 0.1).
 
 Each class is broken down by sensor and width, range, box size in pixels, the share of the
 person's unoccluded width that is visible, and whether another person's box overlaps theirs
-(groups). False positives at the threshold are split the same way: ``on_a_person`` (IoU 0.1-0.5
-with a counted person: a localisation error), ``on_a_fragment`` (overlapping only an ignored or
-out-of-range box), and ``clutter`` (no person near). No training; writes
+(groups). False positives at the threshold are split as well: ``duplicate`` (IoU >= 0.5 with a
+counted person another detection matched), ``on_a_person`` (IoU 0.1-0.5 with a counted person: a
+box beside them), ``on_a_fragment`` (overlapping only an ignored or out-of-range box), and
+``clutter`` (no person near). At most 100 candidates per frame enter NMS (as in COCO's
+evaluation and the node), so in a busy frame the lowest-scored are cut. No training; writes
 ``experiments/results/detector/misses.json``.
 
     OMP_NUM_THREADS=1 python experiments/detector_misses.py [--checkpoint models/yolox_nano_person.pth]
@@ -37,7 +42,7 @@ from ratatouille.perception.yolox.loading import load_checkpoint
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "experiments" / "results" / "detector" / "misses.json"
-CLASSES = ("found", "below_threshold", "mislocalised", "unseen")
+CLASSES = ("found", "taken_by_another", "below_threshold", "mislocalised", "unseen")
 PERSON_WIDTH_M = 0.56      # the renderer's person: cylinders of 0.28 m radius (render.person_boxes)
 
 
@@ -70,20 +75,23 @@ def classify(frame, boxes, scores, threshold: float) -> tuple[list[dict], list[s
         j = row["box"]
         if taken[j]:
             kind = "found"
-        elif (iou[:, j] >= 0.5).any():
+        elif (iou[keep, j] >= 0.5).any():
+            kind = "taken_by_another"
+        elif (iou[~keep, j] >= 0.5).any():
             kind = "below_threshold"
         elif (iou[keep, j] >= 0.1).any():
             kind = "mislocalised"
         else:
             kind = "unseen"
-        best = iou[:, j] >= 0.5
+        best = (iou[:, j] >= 0.5) & ~keep
         row.update(kind=kind, best_score=float(scores[best].max()) if best.any() else 0.0)
         people.append(row)
     out, _ = match_frame(boxes[keep], scores[keep], frame.boxes, counted)
     false = []
     for i in np.flatnonzero(out == 0):
-        near = iou[keep][i] >= 0.1
-        false.append("on_a_person" if (near & counted).any() else "on_a_fragment" if near.any() else "clutter")
+        near, over = iou[keep][i] >= 0.1, iou[keep][i] >= 0.5
+        false.append("duplicate" if (over & counted).any() else "on_a_person" if (near & counted).any()
+                     else "on_a_fragment" if near.any() else "clutter")
     return people, false
 
 

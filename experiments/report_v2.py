@@ -89,7 +89,7 @@ def ratatouille_pairs(study: dict) -> tuple[list[tuple[str, str]], list[tuple[st
     def sched(r):
         return r.get("schedule", study["schedule"])
 
-    first_data = next(iter(study["datasets"]))
+    first_data = reference_data(study)
     rat = {}
     for r in study["runs"]:
         if r["preset"] == "ratatouille":
@@ -101,15 +101,44 @@ def ratatouille_pairs(study: dict) -> tuple[list[tuple[str, str]], list[tuple[st
     return ablations, regimes
 
 
-def one_collection(results: dict, names) -> str:
-    """Whether the runs ``names`` trained on one collection of their dataset (``data_sha256``)."""
-    digests = {results[n].get("data_sha256") for n in names}
+def reference_data(study: dict) -> str:
+    """The dataset of the study's first ``ratatouille`` run: what the data-regime runs compare with."""
+    return next((r["data"] for r in study["runs"] if r["preset"] == "ratatouille"), next(iter(study["datasets"])))
+
+
+def root_dataset(study: dict, name: str) -> str:
+    """The collected dataset ``name`` is cut from (itself unless its spec has ``subset_of``)."""
+    while "subset_of" in study["datasets"].get(name, {}):
+        name = study["datasets"][name]["subset_of"]
+    return name
+
+
+def collection_digest(results: dict, study: dict, name: str) -> str | None:
+    """The ``data_sha256`` of the collection run ``name`` trained on: of its dataset, or for a
+    subset, of the dataset it was cut from (its data record's ``subset_of_sha256``, when that record
+    is the one the run trained on). None where a digest was not recorded."""
+    data = next(r["data"] for r in study["runs"] if r["name"] == name)
+    digest = results[name].get("data_sha256")
+    if digest is None or "subset_of" not in study["datasets"].get(data, {}):
+        return digest
+    record = results.get(f"data_{data}") or {}
+    return record.get("subset_of_sha256") if record.get("data_sha256") == digest else None
+
+
+def one_collection(results: dict, study: dict, names) -> str:
+    """Whether the runs ``names`` trained on one collection of their data (``data_sha256``; a
+    subset counts as the collection it was cut from); "n/a" for runs on unrelated datasets."""
+    data = {next(r["data"] for r in study["runs"] if r["name"] == n) for n in names}
+    if len({root_dataset(study, d) for d in data}) > 1:
+        return "n/a (other data)"
+    digests = {collection_digest(results, study, n) for n in names}
     return "unknown (not all recorded)" if None in digests else ("yes" if len(digests) == 1 else "**no**")
 
 
-def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], collection: bool = False) -> list[str]:
-    """B - A on the same episodes, a row per pair and set (``collection``: and whether A and B
+def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], study: dict | None = None) -> list[str]:
+    """B - A on the same episodes, a row per pair and set (with ``study``: and whether A and B
     trained on one collection of the data; a dataset collected again on another CPU differs)."""
+    collection = study is not None
     extra = " one collection of the data |" if collection else ""
     rows = ["| B - A | set | episodes | SR | CPM | NT (s) | normalised reward | norm. interval excludes 0 |" + extra,
             "|---|---|---|---|---|---|---|---|" + ("---|" if collection else "")]
@@ -128,7 +157,7 @@ def paired_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], co
                     {"mean": x["diff"], "low": x["low"], "high": x["high"]}, "{:+" + fmt[2:]))
             ex = d["normalized_reward"]["excludes_zero"]
             rows.append(f"| {b} - {a} | {s} | {len(ra)} | " + " | ".join(cells) + f" | {'yes' if ex else 'no'} |"
-                        + (f" {one_collection(results, (a, b))} |" if collection else ""))
+                        + (f" {one_collection(results, study, (a, b))} |" if collection else ""))
     return rows
 
 
@@ -184,7 +213,7 @@ def pooled_rows(results: dict, pairs: list[tuple[str, str]], sets: list[str], st
     for (preset, data, _), group in groups.items():
         if len({seed_of[b] for _, b in group}) < 2:
             continue
-        same = one_collection(results, [n for pair in group for n in pair])
+        same = one_collection(results, study, [n for pair in group for n in pair])
         for s in sets:
             runs = []
             for a, b in group:
@@ -265,6 +294,9 @@ def section() -> str:
     # dataset and seed: the goal's "Ratatouille ahead of Base" for the recipe that ships.
     shipped_pairs = base_pairs(study, "paper_weight_decay")
     ablations, regimes = ratatouille_pairs(study)
+    paired_names = {n for pair in ablations + regimes for n in pair}
+    unpaired = [r["name"] for r in study["runs"]
+                if r["preset"] not in ("ratatouille", "base", "scand") and r["name"] not in paired_names]
     parts = [
         "## At scale: 100k samples, `cpu_long` (study v2)\n",
         "Configuration `experiments/study_v2.yaml`, run by `python experiments/run_study.py --study v2`",
@@ -287,12 +319,14 @@ def section() -> str:
         "Base, on the same data and seed:\n",
         "\n".join(paired_rows(results, shipped_pairs, sets)), "",
         "### Each ingredient and variant against Ratatouille, paired on the same episodes\n",
-        "Each run against the `ratatouille` run of its data, seed and schedule (one seed each unless "
-        "listed twice). The last column says whether the two trained on one collection of the data.\n",
-        "\n".join(paired_rows(results, ablations, sets, collection=True)), "",
-        "The data regime: Ratatouille on other data against Ratatouille on "
-        f"`{next(iter(study['datasets']))}`, same seed and schedule:\n",
-        "\n".join(paired_rows(results, regimes, sets, collection=True)), "",
+        "Each run against the `ratatouille` run of its data, seed and schedule, where the study has "
+        "one (one seed each unless listed twice"
+        + (f"; without one: {', '.join(f'`{n}`' for n in unpaired)}" if unpaired else "")
+        + "). The last column says whether the two trained on one collection of the data.\n",
+        "\n".join(paired_rows(results, ablations, sets, study)), "",
+        *(["The data regime: Ratatouille on other data against Ratatouille on "
+           f"`{reference_data(study)}`, same seed and schedule:\n",
+           "\n".join(paired_rows(results, regimes, sets, study)), ""] if regimes else []),
         "### SCAND: the bird's-eye-view baseline (docs/scand.md)\n",
         "Seed 0 of each, the same data, schedule and test sets; SR with its 95 % interval.\n",
         "\n".join(scand_lines(results, sets)), "",

@@ -198,7 +198,9 @@ def subset_dataset(source: Path, out: Path, samples: int, seed: int) -> dict:
     data.subset(index).save(out)
     src = data.source[index].numpy()
     return {"episodes": int(len(keep)), "kept": int(len(keep)), "samples": int(len(index)),
-            "expert_share": float(np.mean(src == 1)), "subset_of": str(source.relative_to(ROOT))}
+            "expert_share": float(np.mean(src == 1)), "subset_of": str(source.relative_to(ROOT)),
+            # which collection it was cut from: a source collected again elsewhere holds other samples
+            "subset_of_sha256": dataset_sha256(source)}
 
 
 def write_result(path: Path, doc: dict, commit: bool, message: str) -> None:

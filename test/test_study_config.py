@@ -100,7 +100,7 @@ def test_the_shipping_card_pairs_base_on_seed_data_and_schedule():
     assert report_v2.base_pairs({**study, "runs": study["runs"][:3]}, "paper_weight_decay") == []
     # the ablation and data-regime tables: each variant against Ratatouille of its data, seed and
     # schedule; Ratatouille on other data against Ratatouille on the study's first dataset
-    study2 = {"schedule": "cpu_long", "datasets": {"big": {}, "small": {}}, "runs": [
+    study2 = {"schedule": "cpu_long", "datasets": {"big": {}, "small": {}, "cut": {"subset_of": "big"}}, "runs": [
         {"name": "rat0", "preset": "ratatouille", "data": "big", "seed": 0},
         {"name": "rat1", "preset": "ratatouille", "data": "big", "seed": 1},
         {"name": "base0", "preset": "base", "data": "big", "seed": 0},
@@ -108,13 +108,22 @@ def test_the_shipping_card_pairs_base_on_seed_data_and_schedule():
         {"name": "noflip_short", "preset": "no_flip", "data": "big", "seed": 0, "schedule": "cpu"},
         {"name": "adam_small", "preset": "adam", "data": "small", "seed": 0},
         {"name": "rat_small", "preset": "ratatouille", "data": "small", "seed": 0},
-        {"name": "rat_small2", "preset": "ratatouille", "data": "small", "seed": 2}]}
+        {"name": "rat_small2", "preset": "ratatouille", "data": "small", "seed": 2},
+        {"name": "rat_cut1", "preset": "ratatouille", "data": "cut", "seed": 1}]}
     ablations, regimes = report_v2.ratatouille_pairs(study2)
     assert ablations == [("rat1", "noflip1"), ("rat_small", "adam_small")]
-    assert regimes == [("rat0", "rat_small")]
-    assert report_v2.one_collection({"x": {"data_sha256": "a"}, "y": {"data_sha256": "a"}}, "xy") == "yes"
-    assert report_v2.one_collection({"x": {"data_sha256": "a"}, "y": {"data_sha256": "b"}}, "xy") == "**no**"
-    assert report_v2.one_collection({"x": {"data_sha256": "a"}, "y": {}}, "xy").startswith("unknown")
+    assert regimes == [("rat0", "rat_small"), ("rat1", "rat_cut1")]
+    same = lambda results, a, b: report_v2.one_collection(results, study2, (a, b))  # noqa: E731
+    assert same({"rat1": {"data_sha256": "a"}, "noflip1": {"data_sha256": "a"}}, "rat1", "noflip1") == "yes"
+    assert same({"rat1": {"data_sha256": "a"}, "noflip1": {"data_sha256": "b"}}, "rat1", "noflip1") == "**no**"
+    assert same({"rat1": {"data_sha256": "a"}, "noflip1": {}}, "rat1", "noflip1").startswith("unknown")
+    assert same({"rat0": {"data_sha256": "a"}, "rat_small": {"data_sha256": "b"}}, "rat0", "rat_small") == "n/a (other data)"
+    # a subset is the collection it was cut from, as its data record says (when the run used that record's file)
+    cut = {"data_cut": {"data_sha256": "c", "subset_of_sha256": "a"}}
+    assert same({**cut, "rat1": {"data_sha256": "a"}, "rat_cut1": {"data_sha256": "c"}}, "rat1", "rat_cut1") == "yes"
+    assert same({**cut, "rat1": {"data_sha256": "z"}, "rat_cut1": {"data_sha256": "c"}}, "rat1", "rat_cut1") == "**no**"
+    assert same({**cut, "rat1": {"data_sha256": "a"}, "rat_cut1": {"data_sha256": "d"}},
+                "rat1", "rat_cut1").startswith("unknown")
     line = ship_v2.collector({"driver": "mix", "expert": {"margin0": 0.16},
                               "mix": {"take_cost": 65.0, "release_cost": 22.0, "release_steps": 1}})
     assert "`margin0` 0.16 changed" in line and "exceeds 65, handing back after 1 step(s) below 22" in line
