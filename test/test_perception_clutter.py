@@ -128,3 +128,32 @@ def test_sensor_shares_reweight_the_realistic_sensors(tmp_path):
         train_detector(DetectorTrainConfig(world="v2", threads=threads + 1), tmp_path / "c")
     # nothing was started: no run directory, and the test process keeps its torch threads
     assert not any((tmp_path / d).exists() for d in "abc") and torch.get_num_threads() == threads
+
+
+def test_group_share_puts_more_people_in_groups_and_defaults_to_the_cited_sets(tmp_path):
+    """``--group-share``: the default draws the very scenes of earlier sets; a larger share puts
+    more of the people within a group's spacing of another; shares out of range are refused."""
+    from ratatouille.perception.clutter import GROUP_SHARE
+    from ratatouille.perception.train_config import DetectorTrainConfig
+    from ratatouille.perception.train_detector import train_detector
+
+    def neighbours(share):
+        near = total = 0
+        for seed in range(40):
+            people = np.asarray(realistic_scene(np.random.default_rng(seed), -0.55, "street",
+                                                group_share=share).people).reshape(-1, 2)
+            d = np.hypot(*(people[:, None] - people[None]).transpose(2, 0, 1)) + np.eye(len(people)) * 99
+            near += int((d.min(axis=1) < 1.5).sum()) if len(people) > 1 else 0
+            total += len(people)
+        return near / max(total, 1)
+
+    a = realistic_scene(np.random.default_rng(7), -0.55, "plaza")
+    b = realistic_scene(np.random.default_rng(7), -0.55, "plaza", group_share=GROUP_SHARE)
+    np.testing.assert_array_equal(a.cylinders, b.cylinders)
+    assert neighbours(0.6) > neighbours(GROUP_SHARE) + 0.1 > neighbours(0.0) + 0.1
+    for bad in (-0.1, 0.8):
+        with pytest.raises(ValueError, match="group_share"):
+            realistic_scene(np.random.default_rng(0), -0.55, group_share=bad)
+    with pytest.raises(ValueError, match="realistic world's groups"):
+        train_detector(DetectorTrainConfig(world="v1", group_share=0.5, threads=torch.get_num_threads()), tmp_path / "a")
+    assert not (tmp_path / "a").exists()

@@ -223,10 +223,19 @@ def _polar(rng, r_min, r_max, power=1.5):
 
 
 # ----------------------------------------------------------------------------- scenes
+#: Share of the placement draws that put a group of 2-4 people (the rest: beside an object 0.2,
+#: a cyclist 0.07, alone). The sets every model card cites are drawn with it.
+GROUP_SHARE = 0.2
+
+
 def realistic_scene(rng: np.random.Generator, ground_z: float, setting: str | None = None,
-                    max_people: int = 10) -> Scene:
+                    max_people: int = 10, group_share: float = GROUP_SHARE) -> Scene:
     """A street, a room or a plaza with clutter and 0..``max_people`` people (some in groups,
-    beside cars and trees, cyclists)."""
+    beside cars and trees, cyclists); ``group_share`` of the placements are groups (0-0.73, taken
+    from the people alone)."""
+    if not 0.0 <= group_share <= 0.73:
+        raise ValueError(f"group_share must be in [0, 0.73], got {group_share}")
+    extra = group_share - GROUP_SHARE      # exactly 0 by default: the cited sets draw as before
     setting = setting or SETTINGS[int(rng.choice(3, p=[0.45, 0.3, 0.25]))]
     g = ground_z
     parts, people = Parts(), []
@@ -334,13 +343,13 @@ def realistic_scene(rng: np.random.Generator, ground_z: float, setting: str | No
             x, y = ax + (ar + rng.uniform(0.3, 0.8)) * math.cos(a), ay + (ar + rng.uniform(0.3, 0.8)) * math.sin(a)
             if 0.7 < math.hypot(x, y) < far and _free(people, x, y):
                 _add_person(parts, people, x, y, g, rng)
-        elif k < 0.4:
+        elif k < 0.4 + extra:
             cx, cy = _polar(rng, 1.0, far)
             for _ in range(int(rng.integers(2, 5))):
                 x, y = cx + rng.normal(0, 0.5), cy + rng.normal(0, 0.5)
                 if len(people) < n_target and 0.7 < math.hypot(x, y) < far and _free(people, x, y, 0.5):
                     _add_person(parts, people, x, y, g, rng)
-        elif k < 0.47 and setting != "indoor":
+        elif k < 0.47 + extra and setting != "indoor":
             x, y = _polar(rng, 2.0, far)
             if _free(people, x, y, 1.2):
                 _add_person(parts, people, x, y, g, rng, cyclist=True)

@@ -102,16 +102,19 @@ def sensor_shares(text: str) -> np.ndarray:
 
 
 def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_share: float = 0.2,
-                          progress: bool = False, shares: str = "") -> list[Frame]:
+                          progress: bool = False, shares: str = "", group_share: float | None = None) -> list[Frame]:
     """``count`` frames of set ``seed`` in the realistic worlds (:func:`~.clutter.realistic_scene`:
     streets, rooms, plazas with cars, trees, signs, furniture, bicycles, groups, cyclists), seen by
     the sensors of :data:`REALISTIC_SENSORS` with :data:`REALISTIC_SENSOR`; ``v1_share`` of them are
     the first renderer's scenes and ``sim_share`` simulator episodes (OS0-128, 1024 columns), in
     the same sensor model. Frames differ in width (512 / 1024 / 2048). ``shares`` reweights the
-    sensors (:func:`sensor_shares`); with the default the sets are the ones every model card cites."""
+    sensors (:func:`sensor_shares`) and ``group_share`` the realistic scenes' groups (default
+    :data:`~.clutter.GROUP_SHARE`); with the defaults the sets are the ones every model card cites."""
     from dataclasses import replace
 
-    from .clutter import realistic_scene
+    from .clutter import GROUP_SHARE, realistic_scene
+
+    group_share = GROUP_SHARE if group_share is None else group_share
 
     renderers = {}
 
@@ -133,6 +136,7 @@ def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_shar
         rng = np.random.default_rng(base + i)
         prod, width, height, _ = REALISTIC_SENSORS[int(rng.choice(len(p_sensor), p=p_sensor))]
         ren = renderer_for(prod, width, height)
-        scene = random_scene(rng, ren.ground_z) if rng.random() < v1_share else realistic_scene(rng, ren.ground_z)
+        scene = (random_scene(rng, ren.ground_z) if rng.random() < v1_share
+                 else realistic_scene(rng, ren.ground_z, group_share=group_share))
         frames.append(ren.render(scene, rng))
     return frames

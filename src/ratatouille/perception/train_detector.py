@@ -34,6 +34,7 @@ from ratatouille.core.contract import file_sha256
 from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
+from .clutter import GROUP_SHARE
 from .synth_data import make_frames, make_realistic_frames, make_renderer, sensor_shares
 from .train_config import DetectorTrainConfig
 from .yolox import NMS_IOU, YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
@@ -185,6 +186,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     sensor_shares(cfg.sensor_shares)
     if cfg.sensor_shares and cfg.world != "realistic":
         raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
+    if cfg.group_share != GROUP_SHARE and cfg.world != "realistic":
+        raise ValueError(f"--group-share sets the realistic world's groups; --world is {cfg.world!r}")
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
     # The file an --init path names is often the shipped model, which this run may replace: its hash says
     # which weights it was.
@@ -200,7 +203,8 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
         train_frames = make_frames(cfg.seed, cfg.frames, renderer, progress=progress)
         val_frames = make_frames(cfg.val_seed, cfg.val_frames, renderer)
     else:   # realistic (checked above)
-        train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress, shares=cfg.sensor_shares)
+        train_frames = make_realistic_frames(cfg.seed, cfg.frames, progress=progress, shares=cfg.sensor_shares,
+                                             group_share=cfg.group_share)
         val_frames = make_realistic_frames(cfg.val_seed, cfg.val_frames)
     bg_train, bg_val, bg_frames, bg_owner = _background_data(cfg) if cfg.backgrounds else ([], [], [], [])
     n_synth = len(train_frames)
