@@ -147,13 +147,22 @@ def test_group_share_puts_more_people_in_groups_and_defaults_to_the_cited_sets(t
             total += len(people)
         return near / max(total, 1)
 
-    a = realistic_scene(np.random.default_rng(7), -0.55, "plaza")
-    b = realistic_scene(np.random.default_rng(7), -0.55, "plaza", group_share=GROUP_SHARE)
-    np.testing.assert_array_equal(a.cylinders, b.cylinders)
+    # The people of 20 default scenes, as drawn before the option existed (digest of their
+    # positions rounded to 1 um, computed with that code).
+    import hashlib
+    digest = hashlib.sha256()
+    for seed in range(20):
+        people = realistic_scene(np.random.default_rng(seed), -0.55, group_share=GROUP_SHARE).people
+        digest.update(np.round(np.asarray(people, dtype=np.float64).reshape(-1, 2), 6).tobytes())
+    assert digest.hexdigest() == "0728d437e34d4d5957029e3c38971de794d1db359d4f253ccdb28411f8555ec3"
     assert neighbours(0.6) > neighbours(GROUP_SHARE) + 0.1 > neighbours(0.0) + 0.1
     for bad in (-0.1, 0.8):
         with pytest.raises(ValueError, match="group_share"):
             realistic_scene(np.random.default_rng(0), -0.55, group_share=bad)
+    # train-detector refuses before it starts: out of range, or for the v1 world
+    threads = torch.get_num_threads()
+    with pytest.raises(ValueError, match="group_share must be"):
+        train_detector(DetectorTrainConfig(world="realistic", group_share=0.8, threads=threads + 1), tmp_path / "a")
     with pytest.raises(ValueError, match="realistic world's groups"):
-        train_detector(DetectorTrainConfig(world="v1", group_share=0.5, threads=torch.get_num_threads()), tmp_path / "a")
-    assert not (tmp_path / "a").exists()
+        train_detector(DetectorTrainConfig(world="v1", group_share=0.5, threads=threads + 1), tmp_path / "b")
+    assert not any((tmp_path / d).exists() for d in "ab") and torch.get_num_threads() == threads

@@ -224,8 +224,16 @@ def _polar(rng, r_min, r_max, power=1.5):
 
 # ----------------------------------------------------------------------------- scenes
 #: Share of the placement draws that put a group of 2-4 people (the rest: beside an object 0.2,
-#: a cyclist 0.07, alone). The sets every model card cites are drawn with it.
+#: a cyclist 0.07, alone). In a scene with nothing to stand beside, the object's draws make groups
+#: too, and indoors the cyclists' make people alone. The sets every model card cites are drawn with it.
 GROUP_SHARE = 0.2
+
+
+def check_group_share(group_share: float) -> float:
+    """``group_share`` if it is a valid share (0-0.73: at most all the draws of people alone)."""
+    if not 0.0 <= group_share <= 0.73:
+        raise ValueError(f"group_share must be in [0, 0.73], got {group_share}")
+    return group_share
 
 
 def realistic_scene(rng: np.random.Generator, ground_z: float, setting: str | None = None,
@@ -233,9 +241,7 @@ def realistic_scene(rng: np.random.Generator, ground_z: float, setting: str | No
     """A street, a room or a plaza with clutter and 0..``max_people`` people (some in groups,
     beside cars and trees, cyclists); ``group_share`` of the placements are groups (0-0.73, taken
     from the people alone)."""
-    if not 0.0 <= group_share <= 0.73:
-        raise ValueError(f"group_share must be in [0, 0.73], got {group_share}")
-    extra = group_share - GROUP_SHARE      # exactly 0 by default: the cited sets draw as before
+    extra = check_group_share(group_share) - GROUP_SHARE      # exactly 0 by default: the cited sets draw as before
     setting = setting or SETTINGS[int(rng.choice(3, p=[0.45, 0.3, 0.25]))]
     g = ground_z
     parts, people = Parts(), []

@@ -112,9 +112,9 @@ def make_realistic_frames(seed: int, count: int, sim_share: float = 0.2, v1_shar
     :data:`~.clutter.GROUP_SHARE`); with the defaults the sets are the ones every model card cites."""
     from dataclasses import replace
 
-    from .clutter import GROUP_SHARE, realistic_scene
+    from .clutter import GROUP_SHARE, check_group_share, realistic_scene
 
-    group_share = GROUP_SHARE if group_share is None else group_share
+    group_share = GROUP_SHARE if group_share is None else check_group_share(group_share)
 
     renderers = {}
 

@@ -34,7 +34,7 @@ from ratatouille.core.contract import file_sha256
 from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
-from .clutter import GROUP_SHARE
+from .clutter import GROUP_SHARE, check_group_share
 from .synth_data import make_frames, make_realistic_frames, make_renderer, sensor_shares
 from .train_config import DetectorTrainConfig
 from .yolox import NMS_IOU, YOLOX, load_checkpoint, postprocess, save_checkpoint, yolox_config
@@ -186,6 +186,7 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     sensor_shares(cfg.sensor_shares)
     if cfg.sensor_shares and cfg.world != "realistic":
         raise ValueError(f"--sensor-shares weights the realistic world's sensors; --world is {cfg.world!r}")
+    check_group_share(cfg.group_share)
     if cfg.group_share != GROUP_SHARE and cfg.world != "realistic":
         raise ValueError(f"--group-share sets the realistic world's groups; --world is {cfg.world!r}")
     init_weights = load_checkpoint(cfg.init)[0].state_dict() if cfg.init else None
