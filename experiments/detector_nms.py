@@ -25,7 +25,7 @@ import torch
 
 from ratatouille.perception.detector import PersonDetector
 from ratatouille.perception.eval_real import choose_threshold, false_positive_scores, fp_per_frame
-from ratatouille.perception.evaluate import held_out_frames
+from ratatouille.perception.evaluate import detector_detections as detections, held_out_frames
 from ratatouille.perception.metrics import evaluate_detections
 from ratatouille.perception.real_data import DEFAULT_REAL_DIR, load_scans
 
@@ -33,18 +33,6 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "experiments" / "results" / "detector" / "nms.json"
 GRID = (0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75)
 SHIPPED_NMS = 0.45
-
-
-def detections(det: PersonDetector, items) -> list[tuple[np.ndarray, np.ndarray]]:
-    """(boxes, scores) of ``det`` on frames or scans (each with its ``meta``)."""
-    out, current = [], None
-    for f in items:
-        if f.meta is not current:
-            det.set_metadata(f.meta)
-            current = f.meta
-        o = det.detect(f.reflec, f.range)
-        out.append((np.asarray(o.boxes), np.asarray(o.scores)))
-    return out
 
 
 def rule_threshold(val, val_dets, scan_dets) -> float:

@@ -80,9 +80,13 @@ def held_out_frames(frames: int, seed: int, world: str) -> list:
 
 def frame_detections(path: str, data: list) -> list:
     """(boxes, scores) of checkpoint ``path`` on each frame, every score down to 0.01."""
-    det = PersonDetector.from_checkpoint(path, score_threshold=0.01)
+    return detector_detections(PersonDetector.from_checkpoint(path, score_threshold=0.01), data)
+
+
+def detector_detections(det: PersonDetector, items) -> list:
+    """(boxes, scores) of ``det`` on each of ``items`` (frames or scans, each with its ``meta``)."""
     out, current = [], None
-    for f in data:
+    for f in items:
         if f.meta is not current:
             det.set_metadata(f.meta)
             current = f.meta
