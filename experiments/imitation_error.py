@@ -9,6 +9,7 @@ For every finished run of ``experiments/study_v2.yaml`` (its ``runs/study_v2/<na
 * which way it turns: the share of first actions whose omega falls in another of the hybrid
   head's three equal bins (left / straight / right) than the expert's, and the omega error on
   those and on the rest (for every head, so Base and Ratatouille compare);
+* the L2 norm of all its weights (``weight_norm``): how far weight decay shrank the network;
 * the mirror asymmetry: omega(s) + omega(flip(s)), which is 0 for a policy that turns left in
   a mirrored scene exactly as much as it turns right in the original (flip augmentation
   trains towards it);
@@ -118,8 +119,11 @@ def main(argv: list[str] | None = None) -> int:
         cfg = json.loads((work / run["name"] / "config.json").read_text())      # what the trainer ran
         data, _ = datasets[run["data"]].split_by_episode(cfg["val_fraction"], cfg["seed"])   # its split
         idx = torch.from_numpy(np.random.default_rng(args.seed).choice(len(data), args.samples, replace=False))
+        policy = load_policy(checkpoint)
         row = {"preset": run["preset"], "samples": args.samples, "states": "training split",
-               **fit_figures(load_policy(checkpoint), data, idx)}
+               # the L2 norm of all its weights: how far weight decay shrank the network
+               "weight_norm": float(torch.sqrt(sum((p.detach() ** 2).sum() for p in policy.parameters()))),
+               **fit_figures(policy, data, idx)}
         if last.exists():
             payload = read_checkpoint(last)
             row["last_step"] = int(payload["step"])

@@ -29,7 +29,7 @@ class DetectorTrainConfig:
     world: str = "v1"               # synthetic frames: "v1" (random_scene) or "realistic" (clutter.py, REALISTIC_SENSOR)
     sensor_shares: str = ""         # realistic training frames: weights of synth_data.REALISTIC_SENSORS ("" = its shares;
                                     # validation frames keep them, so validation stays comparable across runs)
-    group_share: float = GROUP_SHARE  # realistic training frames: share of people placements that are groups
+    group_share: float = GROUP_SHARE  # realistic training frames: share of placement draws that are groups
                                     # (validation frames keep clutter.GROUP_SHARE)
     backgrounds: str = ""           # directory of people-free real scans (real_data.py) to composite people into
     background_names: str = ""      # comma-separated scans of it to train on (default: all but val_backgrounds)
