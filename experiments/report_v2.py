@@ -115,14 +115,16 @@ def root_dataset(study: dict, name: str) -> str:
 
 def collection_digest(results: dict, study: dict, name: str) -> str | None:
     """The ``data_sha256`` of the collection run ``name`` trained on: of its dataset, or for a
-    subset, of the dataset it was cut from (its data record's ``subset_of_sha256``, when that record
-    is the one the run trained on). None where a digest was not recorded."""
+    subset, of the dataset it was cut from (the ``subset_of_sha256`` of its data record, or of the
+    record's recollection, whose file the run trained on). None where a digest was not recorded."""
     data = next(r["data"] for r in study["runs"] if r["name"] == name)
     digest = results[name].get("data_sha256")
     if digest is None or "subset_of" not in study["datasets"].get(data, {}):
         return digest
-    record = results.get(f"data_{data}") or {}
-    return record.get("subset_of_sha256") if record.get("data_sha256") == digest else None
+    first = results.get(f"data_{data}") or {}
+    # the first record or a later collection of it (runs/ lost): the one whose file the run used
+    cut = next((r for r in (first, *first.get("recollections", [])) if r.get("data_sha256") == digest), {})
+    return cut.get("subset_of_sha256")
 
 
 def one_collection(results: dict, study: dict, names) -> str:

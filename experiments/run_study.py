@@ -173,7 +173,7 @@ def recollection_record(first: dict, again: dict) -> dict:
     ``same_samples_as_first`` compares the datasets' digests; a first record from before digests
     were kept can only show a difference (other sample counts: False), never sameness (None)."""
     keys = ("episodes", "kept", "samples", "expert_steps", "expert_share", "outcomes", "collect_s",
-            "data_sha256", "fingerprint")
+            "data_sha256", "subset_of_sha256", "fingerprint")
     entry = {k: again[k] for k in keys if k in again}
     if first.get("data_sha256") and again.get("data_sha256"):
         same = first["data_sha256"] == again["data_sha256"]

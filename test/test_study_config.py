@@ -124,6 +124,11 @@ def test_the_shipping_card_pairs_base_on_seed_data_and_schedule():
     assert same({**cut, "rat1": {"data_sha256": "z"}, "rat_cut1": {"data_sha256": "c"}}, "rat1", "rat_cut1") == "**no**"
     assert same({**cut, "rat1": {"data_sha256": "a"}, "rat_cut1": {"data_sha256": "d"}},
                 "rat1", "rat_cut1").startswith("unknown")
+    # the subset cut again from a source collected again: its recollection entry names that source
+    again = {"data_cut": {**cut["data_cut"], "recollections": [{"data_sha256": "d", "subset_of_sha256": "b"}]}}
+    assert same({**again, "rat1": {"data_sha256": "a"}, "rat_cut1": {"data_sha256": "d"}}, "rat1", "rat_cut1") == "**no**"
+    assert same({**again, "rat1": {"data_sha256": "b"}, "rat_cut1": {"data_sha256": "d"}}, "rat1", "rat_cut1") == "yes"
+    assert same({**again, "rat1": {"data_sha256": "a"}, "rat_cut1": {"data_sha256": "c"}}, "rat1", "rat_cut1") == "yes"
     line = ship_v2.collector({"driver": "mix", "expert": {"margin0": 0.16},
                               "mix": {"take_cost": 65.0, "release_cost": 22.0, "release_steps": 1}})
     assert "`margin0` 0.16 changed" in line and "exceeds 65, handing back after 1 step(s) below 22" in line
@@ -151,6 +156,9 @@ def test_a_recollection_keeps_the_first_record_and_says_whether_it_matches():
     assert same["recollections"][0]["same_samples_as_first"] is True
     assert same["recollections"][0]["outcomes"] == {"goal": 10}
     assert other["recollections"][0]["same_samples_as_first"] is False
+    # a subset cut again keeps which collection it was cut from
+    cut = run_study.recollection_record(hashed, {"samples": 700, "data_sha256": "c" * 64, "subset_of_sha256": "d" * 64})
+    assert cut["recollections"][0]["subset_of_sha256"] == "d" * 64
 
 
 def test_the_dataset_digest_follows_the_arrays_not_the_file(tmp_path):
