@@ -119,7 +119,7 @@ def main() -> None:
     if threshold is None:
         threshold = float(load_checkpoint(args.checkpoint)[1]["threshold"])
     data = held_out_frames(args.frames, args.seed, "realistic")
-    dets = frame_detections(args.checkpoint, data)
+    dets = frame_detections(args.checkpoint, data, min_columns=0)   # frames as they are, as misses.json was measured
     people, false = [], []
     for f, (boxes, scores) in zip(data, dets):
         p, fp = classify(f, np.asarray(boxes), np.asarray(scores), threshold)

@@ -71,7 +71,8 @@ def main() -> None:
     scans = load_scans(args.real_dir)
     sweep, dets_test = [], {}
     for iou in GRID:
-        det = PersonDetector.from_checkpoint(args.checkpoint, score_threshold=0.01, nms_iou=iou)
+        # frames as they are, as nms.json was measured (before narrow frames were widened)
+        det = PersonDetector.from_checkpoint(args.checkpoint, score_threshold=0.01, nms_iou=iou, min_columns=0)
         v, s = detections(det, val), detections(det, scans)
         t = rule_threshold(val, v, s)
         r = evaluate_detections(val, v, max_range=10.0, recall_score=t)

@@ -68,9 +68,16 @@ class DetectorParams:
         see :mod:`ratatouille.perception.detector`.
     threads : int
         Inference threads: the node shares the CPU with the stack.
+    widen_columns : bool
+        Frames narrower than the checkpoint's nominal width (its ``meta["input"]["width"]``: 1,024
+        for the shipped model) go to the network with each column repeated, so that a 512-column
+        sensor's people look as wide as in most training frames (recall 0.722 -> 0.889 at 512
+        columns on held-out synthetic frames; models/yolox_nano_person.md). Such a frame costs
+        what a 1,024-column one does, and uses that size's ONNX export. False: frames as they are.
     sensor_rows, sensor_columns : int
         The sensor's image size (beams x columns per scan, e.g. OS0-128 in 1024x10: 128 x 1024):
         the network is built for it at start-up, from the checkpoint's ONNX export for that size
+        (widened, see ``widen_columns``: 128 x 512 runs the 128 x 1024 export)
         (``ratatouille export-onnx CHECKPOINT --size 128x1024``; the node refuses to start
         without it: the robot never exports at start-up), so the first scan does not wait.
         Metadata of another size still works: the network is rebuilt once for it when it arrives
@@ -95,6 +102,7 @@ class DetectorParams:
     nms_iou: float = 0.45      # = ratatouille.perception.yolox.NMS_IOU (its owner; not imported: torch)
     backend: str = "onnxruntime"
     threads: int = 1
+    widen_columns: bool = True
     sensor_rows: int = 128
     sensor_columns: int = 1024
     reflec_topic: str = topics.REFLEC_IMAGE
@@ -154,6 +162,8 @@ class DetectorNode(Node):
                   "threads": p.threads}
         if p.channels:
             kwargs["channels"] = p.channels
+        if not p.widen_columns:
+            kwargs["min_columns"] = 0       # else the checkpoint's own width (PersonDetector.from_checkpoint)
         try:
             self.detector = PersonDetector.from_checkpoint(p.checkpoint, p.model_name or None, **kwargs)
         except (ValueError, RuntimeError, EOFError, pickle.UnpicklingError) as exc:

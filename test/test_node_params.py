@@ -205,15 +205,20 @@ def test_detector_without_an_onnx_export_for_its_sensor_refuses(tmp_path):
     assert "ratatouille export-onnx" in line, line
     line = _refusal(_start("detector", f"checkpoint:={ckpt}", "sensor_rows:=64", "sensor_columns:=1024"))
     assert "no ONNX export for 64 x 1024" in line, line
-    # An export is bound to the checkpoint's bytes (SHA-256), not its name: the shipped one fits the copy.
+    # a 512-column sensor runs the 1,024-column network (widen_columns), or its own size without it
+    line = _refusal(_start("detector", f"checkpoint:={ckpt}", "sensor_columns:=512", "widen_columns:=false"))
+    assert "no ONNX export for 128 x 512" in line, line
+    # An export is bound to the checkpoint's bytes (SHA-256), not its name: the shipped one fits the
+    # copy, and a 512-column sensor starts from it.
     (tmp_path / "log").mkdir()
     shutil.copyfile(ROOT / "models" / "yolox_nano_person.128x1024.onnx", tmp_path / "detector.128x1024.onnx")
-    proc = NodeProcess("detector", unique_domain(), tmp_path / "log", params={"checkpoint": str(ckpt)})
+    proc = NodeProcess("detector", unique_domain(), tmp_path / "log",
+                       params={"checkpoint": str(ckpt), "sensor_columns": 512})
     try:
         deadline = time.monotonic() + 120.0
         while "waiting for" not in proc.log() and proc.alive() and time.monotonic() < deadline:
             time.sleep(0.2)
-        assert "images from its export" in proc.log() and proc.alive(), proc.log()[-2000:]
+        assert "built for 128 x 512 images from its export" in proc.log() and proc.alive(), proc.log()[-2000:]
     finally:
         proc.stop()
 

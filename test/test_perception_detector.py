@@ -196,6 +196,43 @@ def test_onnx_exports_are_bound_to_their_checkpoint_and_size(tmp_path):
         det.prepare(h, w, allow_export=False)
     write_onnx(ckpt, h, w)
     assert det.prepare(h, w, allow_export=False) == "from its export"
+    # a 512-column sensor runs the 1,024-column network (its columns repeated): the same export
+    assert det.set_metadata(make_renderer(512).meta).startswith("built before; each column repeated 2x")
     # sensor metadata of another size: rebuilt once, in memory, and said so
-    assert det.set_metadata(make_renderer(512).meta).startswith("exported in memory")
-    assert det.set_metadata(make_renderer(512).meta) == "built before"
+    assert det.set_metadata(make_renderer(2048).meta).startswith("exported in memory")
+    assert det.set_metadata(make_renderer(2048).meta) == "built before"
+
+
+def test_a_narrow_frame_is_detected_as_its_columns_repeated_and_mapped_back():
+    """The 512-column frame's detections are the network's on the frame with every column
+    repeated (as a 1,024-column sensor of the same beams), with u halved; positions come from
+    the sensor's own range image."""
+    from dataclasses import replace
+
+    from ratatouille.perception.ouster import Projection, box_position, range_image_to_metres
+
+    renderer = make_renderer(512)
+    frames = make_frames(HELD_OUT_SEED, 4, renderer)
+    det = PersonDetector.from_checkpoint(MODEL, score_threshold=0.2)
+    assert det.min_columns == 1024      # the checkpoint's nominal width (meta["input"]["width"])
+    assert [det.column_repeat(w) for w in (512, 1024, 2048, 300)] == [2, 1, 1, 4]
+    det.set_metadata(renderer.meta)
+    plain = PersonDetector.from_checkpoint(MODEL, score_threshold=0.2, min_columns=0)
+    assert plain.column_repeat(512) == 1
+    plain.set_metadata(replace(renderer.meta, width=1024))
+    proj, found = Projection(renderer.meta), 0
+    for f in frames:
+        out = det.detect(f.reflec, f.range)
+        ref = plain.detect(np.repeat(f.reflec, 2, axis=1), np.repeat(f.range, 2, axis=1))
+        assert out.boxes.shape == ref.boxes.shape
+        np.testing.assert_allclose(out.boxes[:, [0, 2]], ref.boxes[:, [0, 2]] / 2)
+        np.testing.assert_allclose(out.boxes[:, [1, 3]], ref.boxes[:, [1, 3]])
+        np.testing.assert_allclose(out.scores, ref.scores)
+        assert out.boxes[:, 2].max(initial=0) <= 512
+        metres = range_image_to_metres(f.range)
+        want = np.array([box_position(b, metres, proj, det.rule) for b in out.boxes]).reshape(-1, 3)
+        np.testing.assert_allclose(out.positions, want)
+        found += len(out.boxes)
+    assert found >= 4
+    with pytest.raises(ValueError, match="min_columns"):
+        PersonDetector.from_checkpoint(MODEL, min_columns=-1)

@@ -15,6 +15,14 @@ the first scan does not wait for it):
 ``torch``
     A TorchScript trace of the network, frozen (constants folded, BatchNorm fused), or the
     eager model with ``freeze=False``: the reference.
+
+Frames narrower than the model's nominal width (``min_columns``; our checkpoints record it as
+``meta["input"]["width"]``, 1,024 for the shipped one) are widened by repeating each column
+before the network, and the boxes are mapped back. The network sees a person at a 512-column
+sensor as wide as at 1,024 columns, the scale most of its training frames have: on the held-out
+synthetic frames recall at 512 columns rose from 0.722 to 0.889 with the same weights
+(``experiments/detector_image_scale.py``; shrinking 2,048-column frames to 1,024 lost recall, so
+wider frames go in as they are). Such a frame costs what a 1,024-column frame costs.
 """
 
 from __future__ import annotations
@@ -145,6 +153,10 @@ class PersonDetector:
         (bench/detector_latency.py); outputs agree to about 1e-4 pixel.
     threads : int
         onnxruntime backend: the session's threads (torch's are set process-wide by the caller).
+    min_columns : int
+        Frames narrower than this are widened by a whole-number column repetition to at least
+        this many columns (see the module docstring); 0 = frames go in as they are.
+        :meth:`from_checkpoint` takes the checkpoint's nominal width unless told otherwise.
     source : Path, optional
         The checkpoint file the model came from: its exports are looked up beside it.
     """
@@ -152,9 +164,13 @@ class PersonDetector:
     def __init__(self, model: YOLOX, channels: str = "reflec_range", person_class: int = 0,
                  score_threshold: float = 0.3, nms_iou: float = NMS_IOU, rule: PositionRule = PositionRule(),
                  freeze: bool = True, backend: str = "onnxruntime", threads: int = 1,
-                 source: str | Path | None = None):
+                 min_columns: int = 0, source: str | Path | None = None):
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+        if int(min_columns) != min_columns or min_columns < 0:
+            raise ValueError(f"min_columns must be a whole number >= 0, got {min_columns!r}")
+        self.min_columns = int(min_columns)
+        self._repeat = 1
         self.model = model.eval()
         self.freeze = freeze
         self.backend = backend
@@ -176,15 +192,26 @@ class PersonDetector:
         model, meta = load_checkpoint(path, name)
         kwargs.setdefault("channels", meta.get("channels", "gray"))
         kwargs.setdefault("person_class", int(meta.get("person_class", 0)))
+        kwargs.setdefault("min_columns", int(meta.get("input", {}).get("width", 0)))
         return cls(model, source=path, **kwargs)
 
+    def column_repeat(self, width: int) -> int:
+        """How many times each column of a ``width``-column frame is repeated for the network."""
+        return -(-self.min_columns // width) if 0 < width < self.min_columns else 1
+
+    def network_size(self, height: int, width: int) -> tuple[int, int]:
+        """The image size the network runs at for ``height`` x ``width`` sensor frames."""
+        return height, width * self.column_repeat(width)
+
     def prepare(self, height: int, width: int, allow_export: bool = True) -> str:
-        """Build the network runner for ``height`` x ``width`` images now (kept for later frames).
+        """Build the network runner for ``height`` x ``width`` sensor frames now (kept for later
+        frames); it runs at :meth:`network_size`, whose export it looks for.
 
         onnxruntime backend: the checkpoint's export for that size (:func:`onnx_path_for`); when
         there is none (or the model has no file), an export in memory if ``allow_export``, else
         ValueError naming the command that writes it. Returns how it was built, for the log.
         """
+        height, width = self.network_size(height, width)
         stride = max(self.model.config.strides)
         if height % stride or width % stride:
             raise ValueError(f"image {height} x {width} is not a multiple of the network stride {stride}")
@@ -219,11 +246,15 @@ class PersonDetector:
         self._meta = meta
         self._proj = Projection(meta)
         self._net = None
+        self._repeat = self.column_repeat(meta.width)
+        size = self.network_size(meta.height, meta.width)
         stride = max(self.model.config.strides)
-        if meta.height % stride or meta.width % stride:
+        if size[0] % stride or size[1] % stride:
             return "not built: the size is not a multiple of the network stride"
         how = self.prepare(meta.height, meta.width)
-        self._net = self._runners[meta.height, meta.width]
+        self._net = self._runners[size]
+        if self._repeat > 1:
+            how += f"; each column repeated {self._repeat}x (the model's width is {self.min_columns})"
         return how
 
     def clear_metadata(self) -> None:
@@ -243,21 +274,28 @@ class PersonDetector:
             if im.shape != (h, w):
                 raise ValueError(f"{name} image is {im.shape[0]} x {im.shape[1]}, metadata says {h} x {w}")
         stride = max(self.model.config.strides)
-        if h % stride or w % stride:
-            raise ValueError(f"image {h} x {w} is not a multiple of the network stride {stride}")
+        nh, nw = self.network_size(h, w)
+        if nh % stride or nw % stride:
+            raise ValueError(f"image {nh} x {nw} is not a multiple of the network stride {stride}")
 
     @torch.inference_mode()
     def detect(self, reflec: np.ndarray, range_counts: np.ndarray) -> PersonDetections:
         """Detect people in one destaggered frame (mono16 images, range in 4 mm units)."""
         self.check_frame(reflec, range_counts)
         t0 = time.perf_counter()
-        x = frame_to_tensor(reflec, range_counts, self.channels)
+        k = self._repeat
+        wide = (reflec, range_counts) if k == 1 else (np.repeat(reflec, k, axis=1), np.repeat(range_counts, k, axis=1))
+        x = frame_to_tensor(*wide, self.channels)
         t1 = time.perf_counter()
         pred = self._net(x)
         t2 = time.perf_counter()
         det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,),
-                          image_size=(reflec.shape[1], reflec.shape[0]))
+                          image_size=(wide[0].shape[1], wide[0].shape[0]))
+        boxes = det.boxes
+        if k > 1:     # back to the sensor's columns: a pixel edge u of the wide image is u / k here
+            boxes = boxes.copy()
+            boxes[:, [0, 2]] /= k
         metres = range_image_to_metres(range_counts)
-        pos = np.array([box_position(b, metres, self._proj, self.rule) for b in det.boxes]).reshape(-1, 3)
+        pos = np.array([box_position(b, metres, self._proj, self.rule) for b in boxes]).reshape(-1, 3)
         t3 = time.perf_counter()
-        return PersonDetections(det.boxes, det.scores, pos, {"pre": t1 - t0, "net": t2 - t1, "post": t3 - t2})
+        return PersonDetections(boxes, det.scores, pos, {"pre": t1 - t0, "net": t2 - t1, "post": t3 - t2})

@@ -78,9 +78,9 @@ def held_out_frames(frames: int, seed: int, world: str) -> list:
     raise ValueError(f"world must be 'v1' or 'realistic', got {world!r}")
 
 
-def frame_detections(path: str, data: list) -> list:
+def frame_detections(path: str, data: list, **detector_kwargs) -> list:
     """(boxes, scores) of checkpoint ``path`` on each frame, every score down to 0.01."""
-    return detector_detections(PersonDetector.from_checkpoint(path, score_threshold=0.01), data)
+    return detector_detections(PersonDetector.from_checkpoint(path, score_threshold=0.01, **detector_kwargs), data)
 
 
 def detector_detections(det: PersonDetector, items) -> list:
