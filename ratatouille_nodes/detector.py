@@ -179,8 +179,10 @@ class DetectorNode(Node):
                 how = self.detector.prepare(p.sensor_rows, p.sensor_columns, allow_export=False)
             except ValueError as exc:
                 raise ParameterError("checkpoint", str(exc)) from None
+            repeat = self.detector.column_repeat(p.sensor_columns)
+            widened = f" (each column repeated {repeat}x: the model's width is {self.detector.min_columns})" if repeat > 1 else ""
             self.get_logger().info(f"network ({p.backend}) built for {p.sensor_rows} x {p.sensor_columns} "
-                                   f"images {how} in {time.monotonic() - t0:.1f} s")
+                                   f"images {how}{widened} in {time.monotonic() - t0:.1f} s")
         self.pending: dict[str, OrderedDict] = {"reflec": OrderedDict(), "range": OrderedDict()}
         self.frames = 0
         self._last_error: dict[str, float] = {}

@@ -218,7 +218,7 @@ def test_detector_without_an_onnx_export_for_its_sensor_refuses(tmp_path):
         deadline = time.monotonic() + 120.0
         while "waiting for" not in proc.log() and proc.alive() and time.monotonic() < deadline:
             time.sleep(0.2)
-        assert "built for 128 x 512 images from its export" in proc.log() and proc.alive(), proc.log()[-2000:]
+        assert "built for 128 x 512 images from its export (each column repeated 2x" in proc.log() and proc.alive(), proc.log()[-2000:]
     finally:
         proc.stop()
 

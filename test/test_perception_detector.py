@@ -236,3 +236,31 @@ def test_a_narrow_frame_is_detected_as_its_columns_repeated_and_mapped_back():
     assert found >= 4
     with pytest.raises(ValueError, match="min_columns"):
         PersonDetector.from_checkpoint(MODEL, min_columns=-1)
+    # a hand-made checkpoint's width: none is 0 (no widening), a malformed one a ValueError
+    from ratatouille.perception.detector import nominal_width
+    assert nominal_width({}) == nominal_width({"input": None}) == 0
+    for bad in ("1024", None, -1, True, 1024.0):
+        with pytest.raises(ValueError, match=r"meta\['input'\]\['width'\]"):
+            nominal_width({"input": {"width": bad}})
+
+
+def test_the_trainers_evaluation_sees_frames_as_the_node_does():
+    """Thresholds and hard negatives are chosen on what the node will run: the trainer's
+    predictions on a 512-column frame equal the detector's (frames widened to the model's width)."""
+    from ratatouille.perception.train_detector import predict_frames
+    from ratatouille.perception.yolox import load_checkpoint
+
+    renderer = make_renderer(512)
+    frames = make_frames(HELD_OUT_SEED, 3, renderer)
+    model, meta = load_checkpoint(MODEL)
+    det = PersonDetector(model, channels=meta["channels"], score_threshold=0.05, backend="torch", freeze=False,
+                         min_columns=1024)
+    det.set_metadata(renderer.meta)
+    widened = predict_frames(model, frames, meta["channels"], 0.05, min_columns=1024)
+    native = predict_frames(model, frames, meta["channels"], 0.05)
+    assert sum(len(b) for b, _ in widened) >= 3
+    for f, (boxes, scores), (nb, _) in zip(frames, widened, native):
+        out = det.detect(f.reflec, f.range)
+        np.testing.assert_allclose(boxes, out.boxes, atol=1e-4)
+        np.testing.assert_allclose(scores, out.scores, atol=1e-5)
+    assert any(len(a) != len(b) or not np.allclose(a, b) for (a, _), (b, _) in zip(widened, native))

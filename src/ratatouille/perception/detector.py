@@ -51,6 +51,34 @@ SHA_KEY, SIZE_KEY = "checkpoint_sha256", "image_size"
 DEFAULT_SIZE = (128, 1024)
 
 
+def column_repeat(width: int, min_columns: int) -> int:
+    """How many times each column of a ``width``-column frame is repeated for a network whose
+    nominal width is ``min_columns`` (1 when the frame is that wide already, or for 0)."""
+    return -(-min_columns // width) if 0 < width < min_columns else 1
+
+
+def widen(image: np.ndarray, repeat: int) -> np.ndarray:
+    """``image`` (H, W) with each column repeated ``repeat`` times: (H, W * repeat)."""
+    return image if repeat == 1 else np.repeat(image, repeat, axis=1)
+
+
+def unwiden_boxes(boxes: np.ndarray, repeat: int) -> np.ndarray:
+    """Boxes found on a widened image, in the sensor's columns: a pixel edge u there is u / repeat."""
+    if repeat == 1:
+        return boxes
+    out = np.array(boxes, copy=True)
+    out[:, [0, 2]] /= repeat
+    return out
+
+
+def nominal_width(meta: dict) -> int:
+    """The width a checkpoint's network was trained for (``meta["input"]["width"]``), 0 if none."""
+    width = (meta.get("input") or {}).get("width", 0)
+    if isinstance(width, bool) or not isinstance(width, int) or width < 0:
+        raise ValueError(f"the checkpoint's meta['input']['width'] must be a whole number >= 0, got {width!r}")
+    return width
+
+
 def onnx_path_for(checkpoint: str | Path, height: int, width: int) -> Path:
     """``models/x.pth`` -> ``models/x.128x1024.onnx``."""
     p = Path(checkpoint)
@@ -192,12 +220,13 @@ class PersonDetector:
         model, meta = load_checkpoint(path, name)
         kwargs.setdefault("channels", meta.get("channels", "gray"))
         kwargs.setdefault("person_class", int(meta.get("person_class", 0)))
-        kwargs.setdefault("min_columns", int(meta.get("input", {}).get("width", 0)))
+        if "min_columns" not in kwargs:
+            kwargs["min_columns"] = nominal_width(meta)
         return cls(model, source=path, **kwargs)
 
     def column_repeat(self, width: int) -> int:
         """How many times each column of a ``width``-column frame is repeated for the network."""
-        return -(-self.min_columns // width) if 0 < width < self.min_columns else 1
+        return column_repeat(width, self.min_columns)
 
     def network_size(self, height: int, width: int) -> tuple[int, int]:
         """The image size the network runs at for ``height`` x ``width`` sensor frames."""
@@ -211,10 +240,13 @@ class PersonDetector:
         there is none (or the model has no file), an export in memory if ``allow_export``, else
         ValueError naming the command that writes it. Returns how it was built, for the log.
         """
+        sensor = f"{height} x {width}"
         height, width = self.network_size(height, width)
+        if f"{height} x {width}" != sensor:
+            sensor += f" (each column repeated: {height} x {width})"
         stride = max(self.model.config.strides)
         if height % stride or width % stride:
-            raise ValueError(f"image {height} x {width} is not a multiple of the network stride {stride}")
+            raise ValueError(f"image {sensor} is not a multiple of the network stride {stride}")
         if (height, width) in self._runners:
             return "built before"
         example = torch.zeros(1, 3, height, width)
@@ -274,7 +306,7 @@ class PersonDetector:
             if im.shape != (h, w):
                 raise ValueError(f"{name} image is {im.shape[0]} x {im.shape[1]}, metadata says {h} x {w}")
         stride = max(self.model.config.strides)
-        nh, nw = self.network_size(h, w)
+        nh, nw = h, w * self._repeat
         if nh % stride or nw % stride:
             raise ValueError(f"image {nh} x {nw} is not a multiple of the network stride {stride}")
 
@@ -284,17 +316,14 @@ class PersonDetector:
         self.check_frame(reflec, range_counts)
         t0 = time.perf_counter()
         k = self._repeat
-        wide = (reflec, range_counts) if k == 1 else (np.repeat(reflec, k, axis=1), np.repeat(range_counts, k, axis=1))
+        wide = (widen(reflec, k), widen(range_counts, k))
         x = frame_to_tensor(*wide, self.channels)
         t1 = time.perf_counter()
         pred = self._net(x)
         t2 = time.perf_counter()
         det = postprocess(pred, self.score_threshold, self.nms_iou, classes=(self.person_class,),
                           image_size=(wide[0].shape[1], wide[0].shape[0]))
-        boxes = det.boxes
-        if k > 1:     # back to the sensor's columns: a pixel edge u of the wide image is u / k here
-            boxes = boxes.copy()
-            boxes[:, [0, 2]] /= k
+        boxes = unwiden_boxes(det.boxes, k)
         metres = range_image_to_metres(range_counts)
         pos = np.array([box_position(b, metres, self._proj, self.rule) for b in boxes]).reshape(-1, 3)
         t3 = time.perf_counter()

@@ -107,12 +107,15 @@ def fold_report(folds: dict[str, dict], threshold: float) -> dict:
             "per_scan": {k: {**own[k], "false_positives_at_threshold": shipped[k]} for k in own}}
 
 
-def detector_fn(checkpoint: str | Path, threads: int = 1, score_threshold: float = 0.05):
+def detector_fn(checkpoint: str | Path, threads: int = 1, score_threshold: float = 0.05,
+                min_columns: int | None = None):
     """``detect(reflec, range, meta) -> (boxes, scores)`` of a checkpoint (exports for other
-    image sizes are made in memory)."""
+    image sizes are made in memory); ``min_columns``: see :class:`~.detector.PersonDetector`
+    (None: the checkpoint's width, as the node runs it)."""
     from .detector import PersonDetector
 
-    det = PersonDetector.from_checkpoint(checkpoint, score_threshold=score_threshold, threads=threads)
+    kwargs = {} if min_columns is None else {"min_columns": min_columns}
+    det = PersonDetector.from_checkpoint(checkpoint, score_threshold=score_threshold, threads=threads, **kwargs)
     state = {}
 
     def detect(reflec, range_counts, meta):
@@ -146,6 +149,7 @@ def add_subcommand(sub) -> None:
     p.add_argument("--folds", default="",
                    help="comma-separated fold checkpoints (train-detector --val-backgrounds): each scores the "
                         "scans it held out, at its own threshold and at --threshold")
+    p.add_argument("--min-columns", type=int, default=None, help="frames narrower than this many columns are widened (each column repeated) before the network, as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
     p.add_argument("--json", default="", help="also write the report here")
     p.set_defaults(func=_cmd)
 
@@ -162,7 +166,7 @@ def _cmd(args) -> int:
         meta = load_checkpoint(args.checkpoint)[1]
         threshold = float(meta.get("threshold", NODE_THRESHOLD))
     scans = load_scans(args.real_dir)
-    detect = detector_fn(args.checkpoint, args.threads)
+    detect = detector_fn(args.checkpoint, args.threads, min_columns=args.min_columns)
     report = {"checkpoint": str(args.checkpoint), "real": real_report(detect_scans(detect, scans), threshold,
                                                                       recording_groups(scans), args.target)}
     if args.folds:
@@ -172,14 +176,15 @@ def _cmd(args) -> int:
             held = meta.get("train", {}).get("held_out_scans") or []
             if not held:
                 raise ValueError(f"{ckpt}: held no scans out (train-detector --val-backgrounds)")
-            fold_detect = detector_fn(ckpt, args.threads)
+            fold_detect = detector_fn(ckpt, args.threads, min_columns=args.min_columns)
             folds[ckpt] = {"threshold": float(meta.get("threshold", NODE_THRESHOLD)),
                            "scores": {k: v[1] for k, v in detect_scans(fold_detect, [s for s in scans if s.name in held]).items()}}
         report["cross_validated_folds"] = fold_report(folds, threshold)
     if args.synthetic_frames:
         from .evaluate import evaluate_checkpoint
         report["synthetic"] = evaluate_checkpoint(args.checkpoint, args.synthetic_frames, args.seed,
-                                                  position_score=threshold, world=args.world)
+                                                  position_score=threshold, world=args.world,
+                                                  min_columns=args.min_columns)
     text = json.dumps(report, indent=2)
     print(text)
     if args.json:

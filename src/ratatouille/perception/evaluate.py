@@ -9,6 +9,10 @@ minus the baseline's, with paired bootstrap intervals over frames.
 
 ``world``: ``v1`` (the first renderer's scenes, OS0-128 1024 columns) or ``realistic``
 (:func:`~.synth_data.make_realistic_frames`: clutter, several sensors and widths).
+
+Frames narrower than the checkpoint's width are widened as the node widens them
+(:mod:`.detector`); ``--min-columns 0`` scores frames as they are, as every figure recorded before
+that was measured.
 """
 
 from __future__ import annotations
@@ -26,10 +30,12 @@ from .synth_data import make_frames, make_realistic_frames, make_renderer
 
 
 def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_threshold: float = 0.01,
-                        position_score: float = 0.4, world: str = "v1") -> dict:
-    """Metrics of ``path`` on ``frames`` frames of held-out set ``seed`` (never a training seed)."""
+                        position_score: float = 0.4, world: str = "v1", min_columns: int | None = None) -> dict:
+    """Metrics of ``path`` on ``frames`` frames of held-out set ``seed`` (never a training seed);
+    ``min_columns``: see :class:`~.detector.PersonDetector` (None: the checkpoint's width, as the
+    node runs it; 0: frames as they are)."""
     data = held_out_frames(frames, seed, world)
-    det = PersonDetector.from_checkpoint(path, score_threshold=score_threshold)
+    det = PersonDetector.from_checkpoint(path, score_threshold=score_threshold, **_widening(min_columns))
     dets, pos_err, pos_range = [], [], []
     current = None
     for f in data:
@@ -65,7 +71,12 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
                                "p90_within_8m": float(np.percentile(e[near], 90)) if near.any() else None,
                                "median_all": float(np.median(e)) if len(e) else None, "matched": int(len(e))}
     res["frames"], res["seed"], res["world"] = frames, seed, world
+    res["min_columns"] = det.min_columns
     return res
+
+
+def _widening(min_columns: int | None) -> dict:
+    return {} if min_columns is None else {"min_columns": min_columns}
 
 
 def held_out_frames(frames: int, seed: int, world: str) -> list:
@@ -97,12 +108,13 @@ def detector_detections(det: PersonDetector, items) -> list:
 
 def compare_checkpoints(baseline: str, candidate: str, baseline_score: float, candidate_score: float,
                         frames: int = 200, seed: int = 9, world: str = "realistic", resamples: int = 1000,
-                        ci_seed: int = 0) -> dict:
+                        ci_seed: int = 0, min_columns: int | None = None) -> dict:
     """Candidate minus baseline on the same held-out frames: AP50 and recall within 10 m (each at its
     own threshold), with 95 % percentile-bootstrap intervals over frames (paired: one resample of
     frames scores both)."""
     data = held_out_frames(frames, seed, world)
-    dets = {"baseline": frame_detections(baseline, data), "candidate": frame_detections(candidate, data)}
+    kw = _widening(min_columns)
+    dets = {"baseline": frame_detections(baseline, data, **kw), "candidate": frame_detections(candidate, data, **kw)}
     score = {"baseline": baseline_score, "candidate": candidate_score}
 
     def figures(idx):
@@ -122,7 +134,7 @@ def compare_checkpoints(baseline: str, candidate: str, baseline_score: float, ca
     lo, hi = np.nanpercentile(np.array(diffs), [2.5, 97.5], axis=0)
     res = {"baseline": baseline, "candidate": candidate, "baseline_score": baseline_score,
            "candidate_score": candidate_score, "frames": frames, "seed": seed, "world": world,
-           "resamples": resamples, "ci_seed": ci_seed}
+           "resamples": resamples, "ci_seed": ci_seed, "min_columns": min_columns}
     for k, name in enumerate(("ap50", "recall")):
         res[name] = {"baseline": float(full["baseline"][k]), "candidate": float(full["candidate"][k]),
                      "diff": float(full["candidate"][k] - full["baseline"][k]), "low": float(lo[k]), "high": float(hi[k])}
@@ -140,16 +152,18 @@ def main() -> None:
     ap.add_argument("--baseline", help="compare with this checkpoint on the same frames, paired (bootstrap over frames)")
     ap.add_argument("--baseline-score", type=float, help="the baseline's threshold (default: --position-score)")
     ap.add_argument("--resamples", type=int, default=1000, help="bootstrap resamples of the comparison")
+    ap.add_argument("--min-columns", type=int, default=None, help="frames narrower than this many columns are widened (each column repeated) before the network, as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     if args.baseline:
         print(json.dumps(compare_checkpoints(args.baseline, args.checkpoint,
                                              args.position_score if args.baseline_score is None else args.baseline_score,
-                                             args.position_score, args.frames, args.seed, args.world, args.resamples),
+                                             args.position_score, args.frames, args.seed, args.world, args.resamples,
+                                             min_columns=args.min_columns),
                          indent=2))
         return
     print(json.dumps(evaluate_checkpoint(args.checkpoint, args.frames, args.seed, position_score=args.position_score,
-                                         world=args.world), indent=2))
+                                         world=args.world, min_columns=args.min_columns), indent=2))
 
 
 if __name__ == "__main__":

@@ -31,6 +31,7 @@ import torch
 
 from ratatouille.core.contract import file_sha256
 
+from .detector import column_repeat, unwiden_boxes, widen
 from .eval_real import choose_threshold, false_positive_scores, fp_per_frame
 from .metrics import evaluate_detections
 from .preprocess import network_channels, range_to_u8, reflec_to_u8
@@ -118,37 +119,42 @@ class EMA:
 
 
 @torch.inference_mode()
-def predict_frames(model: YOLOX, frames, channels: str, score_threshold: float = 0.01):
-    """(boxes, scores) of each full frame (low threshold: for AP)."""
+def predict_frames(model: YOLOX, frames, channels: str, score_threshold: float = 0.01, min_columns: int = 0):
+    """(boxes, scores) of each full frame (low threshold: for AP), frames narrower than
+    ``min_columns`` widened as the node widens them (:mod:`.detector`), boxes in the frame's columns."""
     model.eval()
     out = []
     for f in frames:
-        x = torch.from_numpy(network_channels(reflec_to_u8(f.reflec), range_to_u8(f.range), channels)[None])
+        k = column_repeat(f.reflec.shape[1], min_columns)
+        planes = reflec_to_u8(widen(f.reflec, k)), range_to_u8(widen(f.range, k))
+        x = torch.from_numpy(network_channels(*planes, channels)[None])
         det = postprocess(model(x)[0].numpy(), score_threshold, NMS_IOU, classes=(0,),
                           image_size=(x.shape[3], x.shape[2]))
-        out.append((det.boxes, det.scores))
+        out.append((unwiden_boxes(det.boxes, k), det.scores))
     return out
 
 
-def evaluate_model(model: YOLOX, frames, channels: str, max_range: float = 10.0) -> dict:
-    return evaluate_detections(frames, predict_frames(model, frames, channels), max_range=max_range)
+def evaluate_model(model: YOLOX, frames, channels: str, max_range: float = 10.0, min_columns: int = 0) -> dict:
+    return evaluate_detections(frames, predict_frames(model, frames, channels, min_columns=min_columns),
+                               max_range=max_range)
 
 
 def _names(text: str) -> list[str]:
     return [n.strip() for n in text.split(",") if n.strip()]
 
 
-def mine_hard_negatives(model: YOLOX, scans, channels: str, score: float = 0.2) -> list[np.ndarray]:
+def mine_hard_negatives(model: YOLOX, scans, channels: str, score: float = 0.2, min_columns: int = 0) -> list[np.ndarray]:
     """Centre columns of the detections at or above ``score`` on each people-free scan."""
     out = []
-    for boxes, scores in predict_frames(model, scans, channels, score_threshold=score):
+    for boxes, scores in predict_frames(model, scans, channels, score_threshold=score, min_columns=min_columns):
         out.append(((boxes[:, 0] + boxes[:, 2]) / 2).astype(np.int64) if len(boxes) else np.zeros(0, np.int64))
     return out
 
 
-def real_fp_scores(model: YOLOX, scans, channels: str) -> dict[str, np.ndarray]:
+def real_fp_scores(model: YOLOX, scans, channels: str, min_columns: int = 0) -> dict[str, np.ndarray]:
     """Scores of every detection (>= 0.05) on each people-free scan: all false positives."""
-    return {s.name: sc for s, (_b, sc) in zip(scans, predict_frames(model, scans, channels, score_threshold=0.05))}
+    found = predict_frames(model, scans, channels, score_threshold=0.05, min_columns=min_columns)
+    return {s.name: sc for s, (_b, sc) in zip(scans, found)}
 
 
 def _background_data(cfg: DetectorTrainConfig):
@@ -220,7 +226,7 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     def mine(net):
         if not bg_train or cfg.hard_negative_share <= 0:
             return 0
-        cols = mine_hard_negatives(net, bg_train, cfg.channels)
+        cols = mine_hard_negatives(net, bg_train, cfg.channels, min_columns=cfg.width)
         sampler.hotspots = {i: cols[k] for i, k in scan_of_frame.items()}
         return int(sum(len(c) for c in cols))
 
@@ -250,11 +256,12 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
         rows.append(row)
         bar.set_postfix(loss=f"{row['total']:.2f}", iou=f"{row['iou']:.2f}")
         if (step + 1) % cfg.eval_every == 0 or step + 1 == cfg.steps:
-            res = evaluate_model(ema.model, val_frames, cfg.channels)
+            # scored as the node will run it: frames narrower than the checkpoint's width widened
+            res = evaluate_model(ema.model, val_frames, cfg.channels, min_columns=cfg.width)
             entry = {"step": step + 1, "ap50": res["ap50"]}
             note = ""
             if bg_val:
-                fps = real_fp_scores(ema.model, bg_val, cfg.channels)
+                fps = real_fp_scores(ema.model, bg_val, cfg.channels, cfg.width)
                 entry["real_fp_per_frame_at_0.4"] = fp_per_frame(list(fps.values()), 0.4)
                 note = f", held-out real FP/frame at 0.4 {entry['real_fp_per_frame_at_0.4']:.2f}"
             evals.append(entry)
@@ -264,7 +271,7 @@ def train_detector(cfg: DetectorTrainConfig, out: Path, progress: bool = True) -
     train_s = time.time() - t_start
     threshold = _choose_threshold(ema.model, cfg, bg_train, val_frames)
     if bg_val:
-        held = real_fp_scores(ema.model, bg_val, cfg.channels)
+        held = real_fp_scores(ema.model, bg_val, cfg.channels, cfg.width)
         threshold["held_out_real_fp_per_frame"] = fp_per_frame(list(held.values()), threshold["threshold"])
         threshold["held_out_real_fp"] = {k: int(np.sum(v >= threshold["threshold"])) for k, v in held.items()}
         threshold["held_out_real_scores"] = {k: [round(float(x), 3) for x in np.sort(v)[::-1][:5]]
@@ -307,11 +314,11 @@ def _choose_threshold(model: YOLOX, cfg: DetectorTrainConfig, scans, val_frames)
     frame on the training scans ``scans`` and on the synthetic validation frames (never on the
     held-out scans, which only report what that threshold does); the node's 0.4 without scans."""
     syn = [false_positive_scores(b, s, f.boxes, f.box_ignore)
-           for f, (b, s) in zip(val_frames, predict_frames(model, val_frames, cfg.channels, 0.05))]
+           for f, (b, s) in zip(val_frames, predict_frames(model, val_frames, cfg.channels, 0.05, cfg.width))]
     if not scans:
         return {"threshold": 0.4, "basis": "no real scans: the node's default",
                 "synthetic_fp_per_frame": fp_per_frame(syn, 0.4)}
-    fps = real_fp_scores(model, scans, cfg.channels)
+    fps = real_fp_scores(model, scans, cfg.channels, cfg.width)
     t = max(choose_threshold(list(fps.values()), cfg.target_fp), choose_threshold(syn, cfg.target_fp))
     return {"threshold": t, "basis": "training real scans " + ", ".join(sorted(fps))
             + " and the synthetic validation frames",
