@@ -38,22 +38,19 @@ Writes ``experiments/results/detector/image_scale.json``.
 
 from __future__ import annotations
 
-import argparse
 import json
 from dataclasses import replace
 from pathlib import Path
 
 import cv2
 import numpy as np
-import torch
 
 from ratatouille.perception.detector import PersonDetector
 from ratatouille.perception.eval_real import fp_per_frame
-from ratatouille.perception.evaluate import detector_detections, held_out_frames
+from ratatouille.perception.evaluate import detector_detections
 from ratatouille.perception.metrics import evaluate_detections
-from ratatouille.perception.real_data import DEFAULT_REAL_DIR, load_scans
 
-from detector_nms import paired, rule_threshold
+from detector_nms import paired, rule_threshold, sweep_setup
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "experiments" / "results" / "detector" / "image_scale.json"
@@ -132,15 +129,7 @@ def by_sensor(frames, dets, threshold: float) -> dict:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--checkpoint", default=str(ROOT / "models" / "yolox_nano_person.pth"))
-    ap.add_argument("--real-dir", default=str(DEFAULT_REAL_DIR))
-    ap.add_argument("--out", default=str(OUT))
-    args = ap.parse_args()
-    torch.set_num_threads(1)
-    val = held_out_frames(60, 8, "realistic")        # the trainer's validation frames (val_seed 8)
-    test = held_out_frames(200, 9, "realistic")      # the card's held-out frames
-    scans = load_scans(args.real_dir)
+    args, val, test, scans = sweep_setup(__doc__, OUT)
     det = PersonDetector.from_checkpoint(args.checkpoint, score_threshold=0.01, min_columns=0)  # the modes resample
     res = {"checkpoint": Path(args.checkpoint).name, "network_width": NETWORK_WIDTH,
            "validation": {"world": "realistic", "seed": 8, "frames": 60},

@@ -59,16 +59,23 @@ def paired(test, dets_a, t_a, dets_b, t_b, resamples: int = 1000, seed: int = 0)
             for k, name in enumerate(("ap50", "recall"))}
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def sweep_setup(doc: str, out: Path):
+    """A detector sweep's command line (``--checkpoint``, ``--real-dir``, ``--out``) and its frames:
+    the trainer's validation frames (realistic set 8, 60), the card's held-out frames (set 9, 200)
+    and the real scans."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("--checkpoint", default=str(ROOT / "models" / "yolox_nano_person.pth"))
     ap.add_argument("--real-dir", default=str(DEFAULT_REAL_DIR))
-    ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--out", default=str(out))
     args = ap.parse_args()
     torch.set_num_threads(1)
     val = held_out_frames(60, 8, "realistic")        # the trainer's validation frames (val_seed 8)
     test = held_out_frames(200, 9, "realistic")      # the card's held-out frames
-    scans = load_scans(args.real_dir)
+    return args, val, test, load_scans(args.real_dir)
+
+
+def main() -> None:
+    args, val, test, scans = sweep_setup(__doc__, OUT)
     sweep, dets_test = [], {}
     for iou in GRID:
         # frames as they are, as nms.json was measured (before narrow frames were widened)
