@@ -47,7 +47,7 @@ import numpy as np
 
 from ratatouille.perception.detector import PersonDetector
 from ratatouille.perception.eval_real import fp_per_frame
-from ratatouille.perception.evaluate import detector_detections
+from ratatouille.perception.evaluate import by_sensor, detector_detections
 from ratatouille.perception.metrics import evaluate_detections
 
 from detector_nms import paired, rule_threshold, sweep_setup
@@ -113,18 +113,6 @@ def detections(det: PersonDetector, items, mode: str) -> list:
             b[:, [0, 2]] *= s.scale[0]
             b[:, [1, 3]] *= s.scale[1]
         out.append((b, scores))
-    return out
-
-
-def by_sensor(frames, dets, threshold: float) -> dict:
-    groups: dict[str, list[int]] = {}
-    for i, f in enumerate(frames):
-        groups.setdefault(f"{f.meta.prod_line or 'OS-0-128'} {f.range.shape[1]}", []).append(i)
-    out = {}
-    for name, idx in sorted(groups.items()):
-        r = evaluate_detections([frames[i] for i in idx], [dets[i] for i in idx], max_range=10.0, recall_score=threshold)
-        out[name] = {"frames": len(idx), "people": r["people"], "ap50": r["ap50"], "recall": r["recall"],
-                     "false_positives": r["false_positives"]}
     return out
 
 

@@ -159,11 +159,9 @@ class DetectorNode(Node):
         torch.set_num_threads(p.threads)
         self._metadata_cls, self._metadata_error = OusterMetadata, MetadataError
         kwargs = {"score_threshold": p.score_threshold, "nms_iou": p.nms_iou, "backend": p.backend,
-                  "threads": p.threads}
+                  "threads": p.threads, "min_columns": None if p.widen_columns else 0}   # None: the checkpoint's width
         if p.channels:
             kwargs["channels"] = p.channels
-        if not p.widen_columns:
-            kwargs["min_columns"] = 0       # else the checkpoint's own width (PersonDetector.from_checkpoint)
         try:
             self.detector = PersonDetector.from_checkpoint(p.checkpoint, p.model_name or None, **kwargs)
         except (ValueError, RuntimeError, EOFError, pickle.UnpicklingError) as exc:

@@ -71,12 +71,16 @@ def unwiden_boxes(boxes: np.ndarray, repeat: int) -> np.ndarray:
     return out
 
 
+def _whole(value, what: str) -> int:
+    """``value`` if it is a whole number >= 0 (not a bool, a float or a string), else ValueError."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+        raise ValueError(f"{what} must be a whole number >= 0, got {value!r}")
+    return int(value)
+
+
 def nominal_width(meta: dict) -> int:
     """The width a checkpoint's network was trained for (``meta["input"]["width"]``), 0 if none."""
-    width = (meta.get("input") or {}).get("width", 0)
-    if isinstance(width, bool) or not isinstance(width, int) or width < 0:
-        raise ValueError(f"the checkpoint's meta['input']['width'] must be a whole number >= 0, got {width!r}")
-    return width
+    return _whole((meta.get("input") or {}).get("width", 0), "the checkpoint's meta['input']['width']")
 
 
 def onnx_path_for(checkpoint: str | Path, height: int, width: int) -> Path:
@@ -184,7 +188,7 @@ class PersonDetector:
     min_columns : int
         Frames narrower than this are widened by a whole-number column repetition to at least
         this many columns (see the module docstring); 0 = frames go in as they are.
-        :meth:`from_checkpoint` takes the checkpoint's nominal width unless told otherwise.
+        :meth:`from_checkpoint` takes the checkpoint's nominal width when it is not given (or None).
     source : Path, optional
         The checkpoint file the model came from: its exports are looked up beside it.
     """
@@ -195,9 +199,7 @@ class PersonDetector:
                  min_columns: int = 0, source: str | Path | None = None):
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-        if int(min_columns) != min_columns or min_columns < 0:
-            raise ValueError(f"min_columns must be a whole number >= 0, got {min_columns!r}")
-        self.min_columns = int(min_columns)
+        self.min_columns = _whole(min_columns, "min_columns")
         self._repeat = 1
         self.model = model.eval()
         self.freeze = freeze
@@ -220,7 +222,7 @@ class PersonDetector:
         model, meta = load_checkpoint(path, name)
         kwargs.setdefault("channels", meta.get("channels", "gray"))
         kwargs.setdefault("person_class", int(meta.get("person_class", 0)))
-        if "min_columns" not in kwargs:
+        if kwargs.get("min_columns") is None:
             kwargs["min_columns"] = nominal_width(meta)
         return cls(model, source=path, **kwargs)
 

@@ -23,6 +23,9 @@ from .metrics import match_frame
 #: The detector node's score threshold before issue 18 (params/detector.yaml).
 NODE_THRESHOLD = 0.4
 THRESHOLD_GRID = np.round(np.arange(0.05, 0.96, 0.01), 2)
+#: The evaluation commands' ``--min-columns`` (here and in :mod:`.evaluate`).
+MIN_COLUMNS_HELP = ("frames narrower than this many columns are widened (each column repeated) before the network, "
+                    "as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
 
 
 def false_positive_scores(boxes, scores, gt_boxes=None, gt_ignore=None) -> np.ndarray:
@@ -114,8 +117,8 @@ def detector_fn(checkpoint: str | Path, threads: int = 1, score_threshold: float
     (None: the checkpoint's width, as the node runs it)."""
     from .detector import PersonDetector
 
-    kwargs = {} if min_columns is None else {"min_columns": min_columns}
-    det = PersonDetector.from_checkpoint(checkpoint, score_threshold=score_threshold, threads=threads, **kwargs)
+    det = PersonDetector.from_checkpoint(checkpoint, score_threshold=score_threshold, threads=threads,
+                                         min_columns=min_columns)
     state = {}
 
     def detect(reflec, range_counts, meta):
@@ -149,7 +152,7 @@ def add_subcommand(sub) -> None:
     p.add_argument("--folds", default="",
                    help="comma-separated fold checkpoints (train-detector --val-backgrounds): each scores the "
                         "scans it held out, at its own threshold and at --threshold")
-    p.add_argument("--min-columns", type=int, default=None, help="frames narrower than this many columns are widened (each column repeated) before the network, as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
+    p.add_argument("--min-columns", type=int, default=None, help=MIN_COLUMNS_HELP)
     p.add_argument("--json", default="", help="also write the report here")
     p.set_defaults(func=_cmd)
 

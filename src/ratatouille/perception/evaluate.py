@@ -25,6 +25,7 @@ import numpy as np
 import torch
 
 from .detector import PersonDetector
+from .eval_real import MIN_COLUMNS_HELP
 from .metrics import box_iou, evaluate_detections
 from .synth_data import make_frames, make_realistic_frames, make_renderer
 
@@ -35,7 +36,7 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
     ``min_columns``: see :class:`~.detector.PersonDetector` (None: the checkpoint's width, as the
     node runs it; 0: frames as they are)."""
     data = held_out_frames(frames, seed, world)
-    det = PersonDetector.from_checkpoint(path, score_threshold=score_threshold, **_widening(min_columns))
+    det = PersonDetector.from_checkpoint(path, score_threshold=score_threshold, min_columns=min_columns)
     dets, pos_err, pos_range = [], [], []
     current = None
     for f in data:
@@ -54,17 +55,7 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
                     pos_range.append(float(np.hypot(*gt)))
     res = evaluate_detections(data, dets, max_range=10.0, recall_score=position_score)
     res["ap50_all_ranges"] = evaluate_detections(data, dets, max_range=1e9)["ap50"]
-    # Per sensor and width (a realistic set mixes OS0-128 and OS1-128 at 512-2,048 columns), to
-    # see where the misses are; a mount height is not told apart here.
-    sensors: dict[str, list[int]] = {}
-    for i, f in enumerate(data):
-        sensors.setdefault(f"{f.meta.prod_line or 'OS-0-128'} {f.range.shape[1]}", []).append(i)
-    res["by_sensor"] = {}
-    for name, idx in sorted(sensors.items(), key=lambda kv: (kv[0].split()[0], int(kv[0].split()[1]))):
-        sub = evaluate_detections([data[i] for i in idx], [dets[i] for i in idx], max_range=10.0,
-                                  recall_score=position_score)
-        res["by_sensor"][name] = {"frames": len(idx), "people": sub["people"], "ap50": sub["ap50"],
-                                  "recall": sub["recall"], "false_positives": sub["false_positives"]}
+    res["by_sensor"] = by_sensor(data, dets, position_score)
     e, r = np.asarray(pos_err), np.asarray(pos_range)
     near = r <= 8.0
     res["position_error_m"] = {"median_within_8m": float(np.median(e[near])) if near.any() else None,
@@ -75,8 +66,20 @@ def evaluate_checkpoint(path: str, frames: int = 200, seed: int = 9, score_thres
     return res
 
 
-def _widening(min_columns: int | None) -> dict:
-    return {} if min_columns is None else {"min_columns": min_columns}
+def by_sensor(data: list, dets: list, recall_score: float) -> dict:
+    """AP50, recall and false positives within 10 m per sensor and width: a realistic set mixes
+    OS0-128 and OS1-128 at 512-2,048 columns, and this shows where the misses are (a mount height
+    is not told apart)."""
+    sensors: dict[str, list[int]] = {}
+    for i, f in enumerate(data):
+        sensors.setdefault(f"{f.meta.prod_line or 'OS-0-128'} {f.range.shape[1]}", []).append(i)
+    out = {}
+    for name, idx in sorted(sensors.items(), key=lambda kv: (kv[0].split()[0], int(kv[0].split()[1]))):
+        sub = evaluate_detections([data[i] for i in idx], [dets[i] for i in idx], max_range=10.0,
+                                  recall_score=recall_score)
+        out[name] = {"frames": len(idx), "people": sub["people"], "ap50": sub["ap50"],
+                     "recall": sub["recall"], "false_positives": sub["false_positives"]}
+    return out
 
 
 def held_out_frames(frames: int, seed: int, world: str) -> list:
@@ -113,8 +116,8 @@ def compare_checkpoints(baseline: str, candidate: str, baseline_score: float, ca
     own threshold), with 95 % percentile-bootstrap intervals over frames (paired: one resample of
     frames scores both)."""
     data = held_out_frames(frames, seed, world)
-    kw = _widening(min_columns)
-    dets = {"baseline": frame_detections(baseline, data, **kw), "candidate": frame_detections(candidate, data, **kw)}
+    dets = {"baseline": frame_detections(baseline, data, min_columns=min_columns),
+            "candidate": frame_detections(candidate, data, min_columns=min_columns)}
     score = {"baseline": baseline_score, "candidate": candidate_score}
 
     def figures(idx):
@@ -152,7 +155,7 @@ def main() -> None:
     ap.add_argument("--baseline", help="compare with this checkpoint on the same frames, paired (bootstrap over frames)")
     ap.add_argument("--baseline-score", type=float, help="the baseline's threshold (default: --position-score)")
     ap.add_argument("--resamples", type=int, default=1000, help="bootstrap resamples of the comparison")
-    ap.add_argument("--min-columns", type=int, default=None, help="frames narrower than this many columns are widened (each column repeated) before the network, as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
+    ap.add_argument("--min-columns", type=int, default=None, help=MIN_COLUMNS_HELP)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     if args.baseline:
