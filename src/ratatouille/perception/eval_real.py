@@ -23,7 +23,7 @@ from .metrics import match_frame
 #: The detector node's score threshold before issue 18 (params/detector.yaml).
 NODE_THRESHOLD = 0.4
 THRESHOLD_GRID = np.round(np.arange(0.05, 0.96, 0.01), 2)
-#: The evaluation commands' ``--min-columns`` (here and in :mod:`.evaluate`).
+#: ``eval-detector --min-columns``.
 MIN_COLUMNS_HELP = ("frames narrower than this many columns are widened (each column repeated) before the network, "
                     "as the node does; default: the checkpoint's width (meta input.width); 0: frames as they are")
 

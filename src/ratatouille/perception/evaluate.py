@@ -25,7 +25,6 @@ import numpy as np
 import torch
 
 from .detector import PersonDetector
-from .eval_real import MIN_COLUMNS_HELP
 from .metrics import box_iou, evaluate_detections
 from .synth_data import make_frames, make_realistic_frames, make_renderer
 
@@ -155,7 +154,9 @@ def main() -> None:
     ap.add_argument("--baseline", help="compare with this checkpoint on the same frames, paired (bootstrap over frames)")
     ap.add_argument("--baseline-score", type=float, help="the baseline's threshold (default: --position-score)")
     ap.add_argument("--resamples", type=int, default=1000, help="bootstrap resamples of the comparison")
-    ap.add_argument("--min-columns", type=int, default=None, help=MIN_COLUMNS_HELP)
+    ap.add_argument("--min-columns", type=int, default=None,
+                    help="frames narrower than this are widened before the network, as the node does "
+                         "(default: the checkpoint's width; 0: frames as they are)")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     if args.baseline:
